@@ -1,0 +1,102 @@
+# prvsim — GNU Makefile.
+#   make            build bin/prv
+#   make check      every test, then the figure comparison against figures/
+#   make report     every case, every figure, the report
+#   make asan       the test suite under ASan and UBSan
+#   make bench      the 100 bar transient benchmark
+# Missing Debian packages are installed with apt-get when run as root;
+# otherwise make stops and prints the command to run.
+
+SHELL := /bin/bash
+CC ?= cc
+BUILD ?= build
+BIN := bin
+
+DEB_PACKAGES := pkg-config libsundials-dev libgsl-dev libcairo2-dev \
+  libpango1.0-dev libcmark-gfm-dev libcmark-gfm-extensions-dev libinih-dev \
+  fonts-dejavu-core
+PKG_MODULES := gsl cairo pangocairo inih libcmark-gfm
+
+# SUNDIALS 6 (Debian 12) ships no pkg-config file; SUNDIALS 7 adds sundials_core.
+SUNDIALS_LIBS = -lsundials_cvode -lsundials_sunlinsoldense \
+  -lsundials_sunmatrixdense -lsundials_nvecserial \
+  $(shell printf 'int main(void){return 0;}' | $(CC) -x c - -lsundials_core \
+      -o /dev/null 2>/dev/null && echo -lsundials_core)
+
+CFLAGS ?= -O2 -g
+WARN := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+CPPFLAGS_ALL = -std=c11 -D_POSIX_C_SOURCE=200809L -Isrc $(WARN) \
+  $(shell pkg-config --cflags $(PKG_MODULES) 2>/dev/null) $(CPPFLAGS)
+LDLIBS_ALL = $(shell pkg-config --libs $(PKG_MODULES) 2>/dev/null) \
+  -lcmark-gfm-extensions $(SUNDIALS_LIBS) -lpthread -lm $(LDLIBS)
+
+LIB_SRC := $(sort $(filter-out src/cli/main.c,$(wildcard src/*/*.c)))
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
+TEST_SRC := $(sort $(wildcard tests/test_*.c))
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+DEPS_STAMP := $(BUILD)/.deps-ok
+
+.PHONY: all deps check test asan bench clean
+all: $(BIN)/prv
+
+# ---- Debian packages --------------------------------------------------------
+deps: $(DEPS_STAMP)
+$(DEPS_STAMP):
+	@missing=""; \
+	for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' \
+	    || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "prvsim: installing$$missing"; \
+	    apt-get update -q && DEBIAN_FRONTEND=noninteractive \
+	      apt-get install -y -q --no-install-recommends $$missing || exit 1; \
+	  else \
+	    echo "prvsim: missing Debian packages. Run:"; \
+	    echo "  sudo apt-get install -y$$missing"; \
+	    exit 1; \
+	  fi; \
+	fi
+	@mkdir -p $(@D) && touch $@
+
+# ---- Build ------------------------------------------------------------------
+# Flags are expanded only after the packages exist, so pkg-config has answers.
+$(BUILD)/obj/%.o: %.c | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS_ALL) $(CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/libprv.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BIN)/prv: $(BUILD)/obj/src/cli/main.o $(BUILD)/libprv.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
+
+$(BUILD)/tests/%: $(BUILD)/obj/tests/%.o $(BUILD)/libprv.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
+
+-include $(LIB_OBJ:.o=.d) $(TEST_SRC:%.c=$(BUILD)/obj/%.d) $(BUILD)/obj/src/cli/main.d
+
+# ---- Tests ------------------------------------------------------------------
+test: $(TEST_BIN) $(BIN)/prv
+	@bash tests/run.sh $(BUILD)/tests $(BIN)/prv
+
+check: test
+
+asan:
+	$(MAKE) --no-print-directory BUILD=build/asan BIN=build/asan/bin \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+	  LDFLAGS="-fsanitize=address,undefined" test
+
+bench: $(BUILD)/tests/bench_transient
+	@$(BUILD)/tests/bench_transient
+
+$(BUILD)/tests/bench_%: $(BUILD)/obj/tests/bench_%.o $(BUILD)/libprv.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
+
+clean:
+	rm -rf $(BUILD) $(BIN) out report/build

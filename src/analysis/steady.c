@@ -1,0 +1,247 @@
+/* steady.c — static equations of model.md solved with GSL root finders. */
+#include "analysis/steady.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+#define MAX_ITER 200
+#define P_CEILING 1e10 /* Pa: no valve of this kind holds 100 000 bar */
+
+/* Root of f on [lo, hi] where f(lo), f(hi) differ in sign. */
+static int brent(gsl_function *f, double lo, double hi, double epsabs, double epsrel,
+                 double *root)
+{
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!s)
+        return GSL_ENOMEM;
+    int status = gsl_root_fsolver_set(s, f, lo, hi);
+    for (int iter = 0; status == GSL_SUCCESS || status == GSL_CONTINUE; iter++) {
+        if (iter == MAX_ITER) {
+            status = GSL_EMAXITER;
+            break;
+        }
+        status = gsl_root_fsolver_iterate(s);
+        if (status != GSL_SUCCESS)
+            break;
+        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
+                                        gsl_root_fsolver_x_upper(s), epsabs, epsrel);
+        if (status == GSL_SUCCESS)
+            break;
+    }
+    *root = gsl_root_fsolver_root(s);
+    gsl_root_fsolver_free(s);
+    return status;
+}
+
+static double clip(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/* Pilot opening from its force balance at rest: p A_p = k_p (x0 + x) + C_fp p x. */
+static double pilot_opening(const struct valve_model *vm, double p_seat)
+{
+    double x = (p_seat * vm->A_p - vm->p.k_p * vm->x0) / (vm->p.k_p + vm->C_fp * p_seat);
+    return clip(x, 0.0, vm->p.x_max);
+}
+
+/* Main opening from eq. 1.8 at rest with psc = p2. */
+static double main_opening(const struct valve_model *vm, double p1, double p2)
+{
+    const struct valve_params *p = &vm->p;
+    double y = (p1 * vm->A_m - p2 * vm->A_sc - p->k_m * p->y0) / (p->k_m + vm->C_fm * p1);
+    return clip(y, 0.0, p->y_max);
+}
+
+static double pilot_seat_flow(const struct valve_model *vm, double p_seat)
+{
+    return vm->K_seat * valve_area_pilot(vm, pilot_opening(vm, p_seat))
+           * valve_sqrt_smooth(p_seat, vm->dp_t);
+}
+
+struct pilot_problem {
+    const struct valve_model *vm;
+    double p1, R_line; /* R_line = 1/G_a + 1/G_b */
+};
+
+static double pilot_residual(double Qp, void *params)
+{
+    const struct pilot_problem *pp = params;
+    return pilot_seat_flow(pp->vm, pp->p1 - Qp * pp->R_line) - Qp;
+}
+
+/* Pilot flow of a two-stage valve at inlet pressure p1. */
+static int pilot_flow(const struct valve_model *vm, double p1, double *Qp)
+{
+    struct pilot_problem pp = {vm, p1, 1.0 / vm->G_a + 1.0 / vm->G_b};
+    double Q_hi = p1 / pp.R_line;
+    if (p1 <= 0.0 || pilot_residual(0.0, &pp) <= 0.0) {
+        *Qp = 0.0;
+        return GSL_SUCCESS;
+    }
+    gsl_function f = {pilot_residual, &pp};
+    return brent(&f, 0.0, Q_hi, 1e-18, 1e-13, Qp);
+}
+
+/* Everything at rest for a given p1. */
+static int state_at_p1(const struct valve_model *vm, double p1, struct steady_point *pt)
+{
+    memset(pt, 0, sizeof *pt);
+    pt->p1 = p1;
+    if (!vm->has_main) {
+        pt->x = pilot_opening(vm, p1);
+        pt->Q_pilot = pilot_seat_flow(vm, p1);
+        pt->Q = pt->Q_pilot;
+        return GSL_SUCCESS;
+    }
+    int status = pilot_flow(vm, p1, &pt->Q_pilot);
+    pt->p2 = pt->psc = p1 - pt->Q_pilot / vm->G_a;
+    pt->p3 = pt->pdc = pt->p2 - pt->Q_pilot / vm->G_b;
+    pt->x = pilot_opening(vm, pt->p3);
+    pt->y = main_opening(vm, p1, pt->p2);
+    pt->Q_main = vm->K_seat * valve_area_main(vm, pt->y) * valve_sqrt_smooth(p1, vm->dp_t);
+    pt->Q = pt->Q_pilot + pt->Q_main;
+    return status;
+}
+
+struct total_problem {
+    const struct valve_model *vm;
+    double Q;
+    int status;
+};
+
+static double total_residual(double p1, void *params)
+{
+    struct total_problem *tp = params;
+    struct steady_point pt;
+    int status = state_at_p1(tp->vm, p1, &pt);
+    if (status != GSL_SUCCESS)
+        tp->status = status;
+    return pt.Q - tp->Q;
+}
+
+static double pilot_cracking_pressure(const struct valve_model *vm)
+{
+    return vm->p.k_p * vm->x0 / vm->A_p;
+}
+
+int steady_solve(const struct valve_model *vm, double Q, struct steady_point *pt,
+                 char *err, size_t errlen)
+{
+    double p_crack = pilot_cracking_pressure(vm);
+    if (Q <= 0.0) {
+        state_at_p1(vm, p_crack, pt);
+        return 0;
+    }
+    struct total_problem tp = {vm, Q, GSL_SUCCESS};
+    double p_hi = fmax(2.0 * p_crack, 1e5);
+    while (total_residual(p_hi, &tp) < 0.0 && p_hi < P_CEILING)
+        p_hi *= 2.0;
+    if (p_hi >= P_CEILING) {
+        snprintf(err, errlen, "no steady state below %.3g bar passes %.4g L/min: "
+                 "the valve is too small for the flow", P_CEILING * 1e-5, Q * 6e4);
+        return -1;
+    }
+    gsl_function f = {total_residual, &tp};
+    double p1;
+    int status = brent(&f, 0.0, p_hi, 1e-6, 1e-13, &p1);
+    if (status != GSL_SUCCESS || tp.status != GSL_SUCCESS) {
+        snprintf(err, errlen, "steady state at %.4g L/min: %s", Q * 6e4,
+                 gsl_strerror(status != GSL_SUCCESS ? status : tp.status));
+        return -1;
+    }
+    state_at_p1(vm, p1, pt);
+    pt->Q = Q;
+    return 0;
+}
+
+void steady_state_vector(const struct steady_point *pt, double s[VALVE_NSTATE])
+{
+    memset(s, 0, VALVE_NSTATE * sizeof s[0]);
+    s[S_P1] = pt->p1;
+    s[S_P2] = pt->p2;
+    s[S_PSC] = pt->psc;
+    s[S_P3] = pt->p3;
+    s[S_PDC] = pt->pdc;
+    s[S_Y] = pt->y;
+    s[S_X] = pt->x;
+}
+
+struct setting_problem {
+    const struct valve_params *p;
+    double dp_t, Q, p_set;
+    int failed;
+    char *err;
+    size_t errlen;
+};
+
+static double setting_residual(double x0, void *params)
+{
+    struct setting_problem *sp = params;
+    struct valve_model vm;
+    struct steady_point pt;
+    valve_init(&vm, sp->p, x0, sp->dp_t);
+    if (steady_solve(&vm, sp->Q, &pt, sp->err, sp->errlen) != 0) {
+        sp->failed = 1;
+        return 0.0;
+    }
+    return pt.p1 - sp->p_set;
+}
+
+int steady_x0_for_p_set(const struct valve_params *p, double dp_t, double Q,
+                        double p_set, double *x0, char *err, size_t errlen)
+{
+    struct valve_model vm;
+    valve_init(&vm, p, 0.0, dp_t);
+    /* Cracking at p_set already settles above p_set: the root lies below. */
+    double x0_hi = p_set * vm.A_p / p->k_p;
+    struct setting_problem sp = {p, dp_t, Q, p_set, 0, err, errlen};
+    double r_lo = setting_residual(0.0, &sp);
+    if (sp.failed)
+        return -1;
+    if (r_lo > 0.0) {
+        snprintf(err, errlen, "p_set = %.4g bar is below the lowest pressure this valve "
+                 "holds at %.4g L/min (%.4g bar with no pilot spring precompression)",
+                 p_set * 1e-5, Q * 6e4, (r_lo + p_set) * 1e-5);
+        return -1;
+    }
+    double r_hi = setting_residual(x0_hi, &sp);
+    if (sp.failed)
+        return -1;
+    if (r_hi < 0.0) {
+        snprintf(err, errlen, "p_set = %.4g bar is not reached at %.4g L/min with any "
+                 "pilot precompression up to %.4g mm", p_set * 1e-5, Q * 6e4, x0_hi * 1e3);
+        return -1;
+    }
+    gsl_function f = {setting_residual, &sp};
+    int status = brent(&f, 0.0, x0_hi, 1e-15, 1e-12, x0);
+    if (sp.failed)
+        return -1;
+    if (status != GSL_SUCCESS) {
+        snprintf(err, errlen, "solving p_set for x0: %s", gsl_strerror(status));
+        return -1;
+    }
+    return 0;
+}
+
+int steady_resolve_x0(const struct valve_params *p, double dp_t, double Q,
+                      double *x0, char *err, size_t errlen)
+{
+    switch (p->setting) {
+    case SETTING_X0:
+        *x0 = p->x0;
+        return 0;
+    case SETTING_P_CRACK: {
+        struct valve_model vm;
+        valve_init(&vm, p, 0.0, dp_t);
+        *x0 = p->p_crack * vm.A_p / p->k_p; /* model.md: x0 = p_crack A_p / k_p */
+        return 0;
+    }
+    default:
+        return steady_x0_for_p_set(p, dp_t, Q, p->p_set, x0, err, errlen);
+    }
+}

@@ -1,0 +1,39 @@
+/* steady.h — steady states of the valve, solved directly with GSL's Brent
+ * root finder on the static equations (the RHS of model.md at rest:
+ * velocities zero, Qsc = Qdc = 0, so psc = p2 and pdc = p3).
+ *
+ * For a given p1 the pilot flow Qp solves Qp = Q4(p3(Qp)) (one root);
+ * the main opening follows from its force balance; the total Qp + Q5 rises
+ * with p1, and a second root finder matches it to the flow. Poppets that are
+ * seated or at a stop are handled by clipping each opening to its stroke. */
+#ifndef PRV_STEADY_H
+#define PRV_STEADY_H
+
+#include <stddef.h>
+
+#include "model/valve.h"
+
+struct steady_point {
+    double Q;                   /* m³/s, the flow through the valve */
+    double p1, p2, psc, p3, pdc;/* Pa */
+    double y, x;                /* m */
+    double Q_pilot, Q_main;     /* m³/s: Q2 = Q3 = Q4, and Q5 */
+};
+
+/* Steady state at flow Q ≥ 0. At Q = 0 it is the state at pilot cracking. */
+int steady_solve(const struct valve_model *vm, double Q, struct steady_point *pt,
+                 char *err, size_t errlen);
+
+/* The full state vector of a steady point (velocities zero). */
+void steady_state_vector(const struct steady_point *pt, double s[VALVE_NSTATE]);
+
+/* Pilot precompression that makes the settled p1 at flow Q equal p_set.
+ * Fails with a clear message when p_set is out of the spring's reach. */
+int steady_x0_for_p_set(const struct valve_params *p, double dp_t, double Q,
+                        double p_set, double *x0, char *err, size_t errlen);
+
+/* The precompression of a setting: x0 itself, from p_crack, or from p_set. */
+int steady_resolve_x0(const struct valve_params *p, double dp_t, double Q,
+                      double *x0, char *err, size_t errlen);
+
+#endif

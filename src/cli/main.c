@@ -1,0 +1,43 @@
+/* main.c — bin/prv: dispatch to the subcommands. */
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli/commands.h"
+
+static const char usage[] =
+    "prv — dynamics of a compound (pilot-operated) pressure relief valve\n"
+    "\n"
+    "usage:\n"
+    "  prv run CASE [-o DIR] [--set KEY=VALUE]...   run a case; writes DIR/NAME.csv\n"
+    "                                               and DIR/NAME.metrics.json\n"
+    "  prv params                                   the parameter table\n"
+    "  prv --help | --version\n"
+    "\n"
+    "exit codes: 0 ok, 1 bad input, 2 solver failure\n";
+
+int main(int argc, char **argv)
+{
+    /* GSL's default handler aborts; prvsim checks every status itself. */
+    gsl_set_error_handler_off();
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return 1;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+        fputs(usage, stdout);
+        return 0;
+    }
+    if (!strcmp(cmd, "--version")) {
+        printf("prv %s\n", PRV_VERSION);
+        return 0;
+    }
+    if (!strcmp(cmd, "run"))
+        return cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "params"))
+        return cmd_params(argc - 1, argv + 1);
+    fprintf(stderr, "prv: unknown command '%s'\n\n%s", cmd, usage);
+    return 1;
+}

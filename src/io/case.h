@@ -1,0 +1,43 @@
+/* case.h — case files and valve files (INI, read with inih).
+ *
+ * A valve file holds a valve's parameters in sections [valve], [fluid],
+ * [main], [pilot], [spool], [orifices], [volumes] and [setting]. A case file
+ * has a [case] section naming its valve file and what to run, and may
+ * override any parameter in the same sections, and set [input] and [solver].
+ * --set KEY=VALUE overrides come last. Every value is checked against the one
+ * parameter table (model/params.h); an error names the file, the line and the
+ * key, and says what was expected. */
+#ifndef PRV_CASE_H
+#define PRV_CASE_H
+
+#include <stddef.h>
+
+#include "model/params.h"
+
+#define CASE_PATH_MAX 1024
+
+struct param_origin {
+    const char *file; /* points into struct case_def; "--set" for overrides */
+    int line;         /* 0 when set by default or on the command line */
+};
+
+struct case_def {
+    char path[CASE_PATH_MAX];       /* the case file as given */
+    char name[256];                 /* its base name without .ini */
+    char valve_path[CASE_PATH_MAX]; /* the valve file, resolved */
+    char run[32];                   /* what to run: "transient" */
+    char title[256];
+    struct case_params params;
+    struct param_origin origin[128]; /* by index in the parameter table */
+};
+
+/* Loads PATH (a case file) with its valve file and the overrides in sets
+ * ("KEY=VALUE"). Returns 0, or -1 with a message "FILE:LINE: [SECTION] KEY:
+ * what was wrong" in err. */
+int case_load(const char *path, const char *const *sets, int n_sets,
+              struct case_def *cd, char *err, size_t errlen);
+
+/* Loads a valve file on its own (no [case] section). */
+int case_load_valve(const char *path, struct case_def *cd, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,230 @@
+/* params.c — the one parameter table (model.md "Parameters").
+ *
+ * Ranges are physical plausibility bounds, wide enough for any valve of this
+ * type and narrow enough to catch a wrong unit (a 14 m poppet, a 32 St oil).
+ * Cross-parameter rules (h < d_s/2, d_s < d_p, ...) live in case.c. */
+#include "model/params.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+#define BIG 1e30
+
+#define V(field) offsetof(struct case_params, valve.field)
+#define IN(field) offsetof(struct case_params, input.field)
+#define SO(field) offsetof(struct case_params, solver.field)
+
+static const struct param_def table[] = {
+    /* [valve] */
+    {"valve", "variant", UK_CHOICE, NULL, VARIANT_TWO_STAGE, 0, 2, 0,
+     "two-stage|no-spool|direct-acting",
+     "valve type: two-stage with damping spool, without it, or direct-acting",
+     "S", V(variant)},
+    {"valve", "Cd", UK_NONE, NULL, 0.62, 0.1, 1.0, 0, NULL,
+     "discharge coefficient of both seats", "T1", V(Cd)},
+    /* [fluid] */
+    {"fluid", "rho", UK_DENSITY, "kg/m3", 850, 500, 2000, 0, NULL,
+     "oil density", "T1", V(rho)},
+    {"fluid", "beta", UK_PRESSURE, "MPa", 1.5e9, 1e7, 1e10, 0, NULL,
+     "effective bulk modulus", "T1", V(beta)},
+    {"fluid", "nu", UK_VISCOSITY, "cSt", 32e-6, 1e-7, 1e-3, 0, NULL,
+     "kinematic viscosity (ISO VG 32 near 40 °C)", "A", V(nu)},
+    /* [main] */
+    {"main", "d_m", UK_LENGTH, "mm", 14e-3, 0, 0.2, 1, NULL,
+     "main poppet diameter", "T1", V(d_m)},
+    {"main", "m_m", UK_MASS, "g", 37.98e-3, 0, 10, 1, NULL,
+     "main poppet mass", "T1", V(m_m)},
+    {"main", "k_m", UK_STIFFNESS, "N/mm", 6700, 0, 1e7, 1, NULL,
+     "main spring stiffness", "T1", V(k_m)},
+    {"main", "b_m", UK_DAMPING, "N.s/m", 750, 0, 1e5, 0, NULL,
+     "main poppet viscous damping", "T1", V(b_m)},
+    {"main", "y0", UK_LENGTH, "mm", 10e-3, 0, 0.2, 0, NULL,
+     "main spring precompression", "A", V(y0)},
+    {"main", "sc_area_ratio", UK_NONE, NULL, 1.0, 0.5, 1.5, 0, NULL,
+     "spring chamber area A_sc over A_m", "S", V(sc_area_ratio)},
+    {"main", "phi", UK_ANGLE, "deg", 45 * DEG, 0, 90 * DEG, 1, NULL,
+     "main seat half-angle", "A", V(phi)},
+    {"main", "y_max", UK_LENGTH, "mm", 3e-3, 0, 0.1, 1, NULL,
+     "main poppet stroke", "A", V(y_max)},
+    /* [pilot] */
+    {"pilot", "d_p", UK_LENGTH, "mm", 5e-3, 0, 0.1, 1, NULL,
+     "pilot seat diameter", "T1", V(d_p)},
+    {"pilot", "m_p", UK_MASS, "g", 13.5e-3, 0, 10, 1, NULL,
+     "pilot poppet + spool + 1/3 spring mass", "T1", V(m_p)},
+    {"pilot", "k_p", UK_STIFFNESS, "N/mm", 62100, 0, 1e8, 1, NULL,
+     "pilot spring stiffness", "T1", V(k_p)},
+    {"pilot", "b_p", UK_DAMPING, "N.s/m", 160, 0, 1e5, 0, NULL,
+     "pilot poppet viscous damping", "T1", V(b_p)},
+    {"pilot", "theta", UK_ANGLE, "deg", 20 * DEG, 0, 90 * DEG, 1, NULL,
+     "pilot cone half-angle", "A", V(theta)},
+    {"pilot", "x_max", UK_LENGTH, "mm", 1.5e-3, 0, 0.05, 1, NULL,
+     "pilot poppet stroke", "A", V(x_max)},
+    /* [spool] */
+    {"spool", "d_s", UK_LENGTH, "mm", 4e-3, 0, 0.1, 1, NULL,
+     "damping spool diameter", "A", V(d_s)},
+    {"spool", "l_s", UK_LENGTH, "mm", 5e-3, 0, 0.1, 1, NULL,
+     "damping spool length", "A", V(l_s)},
+    {"spool", "h", UK_LENGTH, "mm", 0.05e-3, 0, 1e-3, 1, NULL,
+     "damping spool radial clearance", "S", V(h)},
+    /* [orifices] */
+    {"orifices", "d_a", UK_LENGTH, "mm", 1.0e-3, 0, 0.02, 1, NULL,
+     "orifice 7 (O_a, 1 to 2) diameter", "A", V(d_a)},
+    {"orifices", "l_a", UK_LENGTH, "mm", 6e-3, 0, 0.2, 1, NULL,
+     "orifice 7 length", "A", V(l_a)},
+    {"orifices", "d_b", UK_LENGTH, "mm", 2.0e-3, 0, 0.02, 1, NULL,
+     "damping orifice 8 (O_b, 2 to 3) diameter", "A", V(d_b)},
+    {"orifices", "l_b", UK_LENGTH, "mm", 10e-3, 0, 0.2, 1, NULL,
+     "damping orifice 8 length", "A", V(l_b)},
+    {"orifices", "d_sc", UK_LENGTH, "mm", 1.2e-3, 0, 0.02, 1, NULL,
+     "spring chamber passage (SC to 2) diameter", "A", V(d_sc)},
+    {"orifices", "l_sc", UK_LENGTH, "mm", 3e-3, 0, 0.2, 1, NULL,
+     "spring chamber passage length", "A", V(l_sc)},
+    /* [volumes] */
+    {"volumes", "V1", UK_VOLUME, "L", 1.5e-3, 0, 1.0, 1, NULL,
+     "inlet volume: oil in front of the valve", "S", V(V1)},
+    {"volumes", "V2", UK_VOLUME, "cm3", 1e-6, 0, 1e-3, 1, NULL,
+     "pilot line chamber 2", "A", V(V2)},
+    {"volumes", "Vsc", UK_VOLUME, "cm3", 6e-6, 0, 1e-3, 1, NULL,
+     "main spring chamber SC", "A", V(Vsc)},
+    {"volumes", "V3", UK_VOLUME, "cm3", 0.5e-6, 0, 1e-3, 1, NULL,
+     "pilot chamber 3", "A", V(V3)},
+    {"volumes", "Vdc", UK_VOLUME, "cm3", 0.1e-6, 0, 1e-3, 1, NULL,
+     "damping spool chamber DC", "A", V(Vdc)},
+    /* [setting]: exactly one of the three */
+    {"setting", "x0", UK_LENGTH, "mm", 0, 0, 0.05, 0, NULL,
+     "pilot spring precompression", "S", V(x0)},
+    {"setting", "p_crack", UK_PRESSURE, "bar", 0, 0, 1e9, 0, NULL,
+     "pilot cracking pressure: x0 = p_crack A_p / k_p", "S", V(p_crack)},
+    {"setting", "p_set", UK_PRESSURE, "bar", 100e5, 0, 1e9, 1, NULL,
+     "set pressure: settled p1 at the case's flow", "S", V(p_set)},
+    /* [input] */
+    {"input", "profile", UK_CHOICE, NULL, INPUT_STEP, 0, 2, 0, "step|ramp|table",
+     "shape of the pump flow Q1 in time", "S", IN(profile)},
+    {"input", "Q1", UK_FLOW, "L/min", 1.54e-4, 0, 1.0, 0, NULL,
+     "pump flow after the step (T1 prints 1.54e-3 m3/s; read as 1.54e-4)",
+     "T1", IN(Q1)},
+    {"input", "t_step", UK_TIME, "ms", 0, 0, 100, 0, NULL,
+     "time of the step, or start of the ramp", "S", IN(t_step)},
+    {"input", "t_ramp", UK_TIME, "ms", 0.1, 0, 1000, 1, NULL,
+     "ramp duration", "N", IN(t_ramp)},
+    {"input", "table", UK_TABLE, NULL, 0, 0, 0, 0, NULL,
+     "flow table 'TIME FLOW; TIME FLOW; ...', linear between points", "N", 0},
+    /* [solver] */
+    {"solver", "t_end", UK_TIME, "ms", 0.5, 0, 1000, 1, NULL,
+     "end of the run", "S", SO(t_end)},
+    {"solver", "dt_out", UK_TIME, "ms", 1e-4, 0, 1, 1, NULL,
+     "output sampling interval", "N", SO(dt_out)},
+    {"solver", "rtol", UK_NONE, NULL, 1e-7, 1e-12, 1e-2, 0, NULL,
+     "CVODE relative tolerance", "N", SO(rtol)},
+    {"solver", "atol_p", UK_PRESSURE, "bar", 1.0, 1e-6, 1e5, 0, NULL,
+     "CVODE absolute tolerance of pressures", "N", SO(atol_p)},
+    {"solver", "atol_x", UK_LENGTH, "mm", 1e-10, 1e-16, 1e-3, 0, NULL,
+     "CVODE absolute tolerance of positions", "N", SO(atol_x)},
+    {"solver", "atol_v", UK_VELOCITY, "m/s", 1e-7, 1e-14, 1.0, 0, NULL,
+     "CVODE absolute tolerance of velocities", "N", SO(atol_v)},
+    {"solver", "dp_t", UK_PRESSURE, "bar", 0.01e5, 0, 1e7, 1, NULL,
+     "transition pressure of the smoothed square root r(dp)", "N", SO(dp_t)},
+    {"solver", "restitution", UK_NONE, NULL, 0, 0, 0.99, 0, NULL,
+     "coefficient of restitution at seats and stops", "A", SO(restitution)},
+    {"solver", "v_impact_min", UK_VELOCITY, "m/s", 1e-3, 0, 10, 0, NULL,
+     "below this impact speed an impact is inelastic", "N", SO(v_impact_min)},
+    {"solver", "jacobian", UK_CHOICE, NULL, JACOBIAN_ANALYTIC, 0, 1, 0,
+     "analytic|fd", "CVODE Jacobian: analytic or difference quotients", "N",
+     SO(jacobian)},
+    {"solver", "max_steps", UK_NONE, NULL, 50000, 1, 1e8, 0, NULL,
+     "CVODE steps allowed between two output times", "N", SO(max_steps)},
+};
+#define N_PARAMS (sizeof table / sizeof table[0])
+
+const struct param_def *param_table(size_t *count)
+{
+    *count = N_PARAMS;
+    return table;
+}
+
+const struct param_def *param_find(const char *name)
+{
+    for (size_t i = 0; i < N_PARAMS; i++)
+        if (strcmp(table[i].name, name) == 0)
+            return &table[i];
+    return NULL;
+}
+
+static int is_integer_kind(const struct param_def *d)
+{
+    return d->kind == UK_CHOICE;
+}
+
+double param_get(const struct case_params *cp, const struct param_def *d)
+{
+    const char *base = (const char *)cp + d->offset;
+    if (is_integer_kind(d))
+        return *(const int *)(const void *)base;
+    return *(const double *)(const void *)base;
+}
+
+void param_set(struct case_params *cp, const struct param_def *d, double si)
+{
+    char *base = (char *)cp + d->offset;
+    if (d->kind == UK_TABLE)
+        return;
+    if (is_integer_kind(d))
+        *(int *)(void *)base = (int)si;
+    else
+        *(double *)(void *)base = si;
+}
+
+void params_defaults(struct case_params *cp)
+{
+    memset(cp, 0, sizeof *cp);
+    for (size_t i = 0; i < N_PARAMS; i++)
+        param_set(cp, &table[i], table[i].def);
+    cp->valve.setting = SETTING_P_SET;
+}
+
+int param_choice_index(const struct param_def *d, const char *word)
+{
+    size_t len = strlen(word);
+    int index = 0;
+    for (const char *p = d->choices; p && *p; index++) {
+        const char *bar = strchr(p, '|');
+        size_t n = bar ? (size_t)(bar - p) : strlen(p);
+        if (n == len && strncmp(p, word, n) == 0)
+            return index;
+        if (!bar)
+            break;
+        p = bar + 1;
+    }
+    return -1;
+}
+
+void param_choice_word(const struct param_def *d, int index, char *out, size_t outlen)
+{
+    const char *p = d->choices;
+    for (int i = 0; p && i < index; i++) {
+        p = strchr(p, '|');
+        if (p)
+            p++;
+    }
+    size_t n = 0;
+    if (p) {
+        const char *bar = strchr(p, '|');
+        n = bar ? (size_t)(bar - p) : strlen(p);
+    }
+    if (n >= outlen)
+        n = outlen - 1;
+    if (p)
+        memcpy(out, p, n);
+    out[n] = '\0';
+}
+
+double param_display(const struct param_def *d, double si)
+{
+    if (!d->unit)
+        return si;
+    double f = units_factor(d->kind, d->unit);
+    return f > 0 ? si / f : si;
+}

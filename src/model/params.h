@@ -1,0 +1,93 @@
+/* params.h — every parameter of a run, declared once.
+ *
+ * param_table() is the one table of the project: name, section, unit kind,
+ * display unit, default, allowed range, description and source (model.md
+ * "Parameters": T1 = the paper's Table 1, S = its text, A = assumed here,
+ * N = numerical setting of prvsim). Case parsing, validation, `prv params` and
+ * the report's parameter table all read it. Values are SI inside. */
+#ifndef PRV_PARAMS_H
+#define PRV_PARAMS_H
+
+#include <stddef.h>
+
+#include "model/units.h"
+
+enum valve_variant { VARIANT_TWO_STAGE, VARIANT_NO_SPOOL, VARIANT_DIRECT };
+enum setting_kind { SETTING_X0, SETTING_P_CRACK, SETTING_P_SET };
+enum input_profile { INPUT_STEP, INPUT_RAMP, INPUT_TABLE };
+enum jacobian_kind { JACOBIAN_ANALYTIC, JACOBIAN_FD };
+
+#define INPUT_TABLE_MAX 64
+
+struct valve_params {
+    int variant;                          /* enum valve_variant */
+    double rho, beta, nu, Cd;             /* fluid and seats */
+    double d_m, m_m, k_m, b_m, y0, sc_area_ratio, phi, y_max; /* main stage */
+    double d_p, m_p, k_p, b_p, theta, x_max;                  /* pilot stage */
+    double d_s, l_s, h;                   /* damping spool */
+    double d_a, l_a, d_b, l_b, d_sc, l_sc; /* orifice 7, orifice 8, SC passage */
+    double V1, V2, Vsc, V3, Vdc;          /* chamber volumes */
+    int setting;                          /* enum setting_kind: which one holds */
+    double x0, p_crack, p_set;            /* the pilot setting */
+};
+
+struct input_params {
+    int profile;      /* enum input_profile */
+    double Q1;        /* final flow of a step or ramp */
+    double t_step;    /* when the step happens or the ramp starts */
+    double t_ramp;    /* ramp duration */
+    int n_table;
+    double table_t[INPUT_TABLE_MAX], table_Q[INPUT_TABLE_MAX];
+};
+
+struct solver_params {
+    double t_end, dt_out;
+    double rtol, atol_p, atol_x, atol_v;
+    double dp_t;          /* transition pressure of the smoothed square root */
+    double restitution;   /* e in [0, 1) */
+    double v_impact_min;  /* below this impact speed, impacts are inelastic */
+    int jacobian;         /* enum jacobian_kind */
+    double max_steps;     /* CVODE steps allowed between two output times */
+};
+
+struct case_params {
+    struct valve_params valve;
+    struct input_params input;
+    struct solver_params solver;
+};
+
+struct param_def {
+    const char *section;
+    const char *name;
+    enum unit_kind kind;
+    const char *unit;     /* unit shown at the edges; NULL when dimensionless */
+    double def;           /* SI */
+    double min, max;      /* SI, allowed range */
+    int min_open;         /* 1: the value must be > min, not >= min */
+    const char *choices;  /* UK_CHOICE: "word|word|word", index = stored int */
+    const char *desc;
+    const char *source;
+    size_t offset;        /* into struct case_params */
+};
+
+/* The table and its length. */
+const struct param_def *param_table(size_t *count);
+/* Finds a parameter by name (names are unique across sections). */
+const struct param_def *param_find(const char *name);
+
+/* Every parameter at its default. */
+void params_defaults(struct case_params *cp);
+
+/* The value of a numeric parameter, SI. */
+double param_get(const struct case_params *cp, const struct param_def *d);
+/* Stores a parsed value; choices are stored as their index. */
+void param_set(struct case_params *cp, const struct param_def *d, double si);
+/* Index of WORD in d->choices, or -1. */
+int param_choice_index(const struct param_def *d, const char *word);
+/* Word of choice index i, copied into out. */
+void param_choice_word(const struct param_def *d, int index, char *out, size_t outlen);
+
+/* Value in the parameter's display unit. */
+double param_display(const struct param_def *d, double si);
+
+#endif

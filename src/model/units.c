@@ -1,0 +1,142 @@
+/* units.c — the units a case file may use, and their SI factors. */
+#include "model/units.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+struct unit_def {
+    enum unit_kind kind;
+    const char *symbol;
+    double factor; /* SI value of one unit */
+};
+
+static const struct unit_def unit_table[] = {
+    {UK_PRESSURE, "Pa", 1.0},        {UK_PRESSURE, "kPa", 1e3},
+    {UK_PRESSURE, "MPa", 1e6},       {UK_PRESSURE, "GPa", 1e9},
+    {UK_PRESSURE, "bar", 1e5},       {UK_PRESSURE, "mbar", 1e2},
+    {UK_PRESSURE, "psi", 6894.757293168},
+    {UK_LENGTH, "m", 1.0},           {UK_LENGTH, "cm", 1e-2},
+    {UK_LENGTH, "mm", 1e-3},         {UK_LENGTH, "um", 1e-6},
+    {UK_LENGTH, "µm", 1e-6},
+    {UK_VOLUME, "m3", 1.0},          {UK_VOLUME, "m³", 1.0},
+    {UK_VOLUME, "L", 1e-3},          {UK_VOLUME, "l", 1e-3},
+    {UK_VOLUME, "mL", 1e-6},         {UK_VOLUME, "ml", 1e-6},
+    {UK_VOLUME, "cm3", 1e-6},        {UK_VOLUME, "cm³", 1e-6},
+    {UK_VOLUME, "mm3", 1e-9},        {UK_VOLUME, "mm³", 1e-9},
+    {UK_FLOW, "m3/s", 1.0},          {UK_FLOW, "m³/s", 1.0},
+    {UK_FLOW, "L/min", 1e-3 / 60.0}, {UK_FLOW, "l/min", 1e-3 / 60.0},
+    {UK_FLOW, "L/s", 1e-3},          {UK_FLOW, "cm3/s", 1e-6},
+    {UK_VISCOSITY, "m2/s", 1.0},     {UK_VISCOSITY, "m²/s", 1.0},
+    {UK_VISCOSITY, "cSt", 1e-6},     {UK_VISCOSITY, "mm2/s", 1e-6},
+    {UK_VISCOSITY, "mm²/s", 1e-6},
+    {UK_ANGLE, "deg", PI / 180.0},   {UK_ANGLE, "°", PI / 180.0},
+    {UK_ANGLE, "rad", 1.0},
+    {UK_MASS, "kg", 1.0},            {UK_MASS, "g", 1e-3},
+    {UK_STIFFNESS, "N/m", 1.0},      {UK_STIFFNESS, "N/mm", 1e3},
+    {UK_STIFFNESS, "kN/m", 1e3},
+    {UK_DAMPING, "N.s/m", 1.0},      {UK_DAMPING, "N*s/m", 1.0},
+    {UK_DAMPING, "Ns/m", 1.0},       {UK_DAMPING, "N·s/m", 1.0},
+    {UK_DAMPING, "kg/s", 1.0},
+    {UK_DENSITY, "kg/m3", 1.0},      {UK_DENSITY, "kg/m³", 1.0},
+    {UK_DENSITY, "g/cm3", 1e3},
+    {UK_TIME, "s", 1.0},             {UK_TIME, "ms", 1e-3},
+    {UK_TIME, "us", 1e-6},           {UK_TIME, "µs", 1e-6},
+    {UK_VELOCITY, "m/s", 1.0},       {UK_VELOCITY, "mm/s", 1e-3},
+    {UK_FORCE, "N", 1.0},            {UK_FORCE, "kN", 1e3},
+};
+#define N_UNITS (sizeof unit_table / sizeof unit_table[0])
+
+const char *units_kind_describe(enum unit_kind kind)
+{
+    switch (kind) {
+    case UK_NONE: return "a plain number (no unit)";
+    case UK_PRESSURE: return "a pressure (bar, Pa, kPa, MPa, GPa, psi)";
+    case UK_LENGTH: return "a length (mm, m, um)";
+    case UK_VOLUME: return "a volume (L, cm3, mL, m3)";
+    case UK_FLOW: return "a flow (L/min, L/s, m3/s)";
+    case UK_VISCOSITY: return "a kinematic viscosity (cSt, mm2/s, m2/s)";
+    case UK_ANGLE: return "an angle (deg, rad)";
+    case UK_MASS: return "a mass (g, kg)";
+    case UK_STIFFNESS: return "a stiffness (N/mm, N/m)";
+    case UK_DAMPING: return "a damping coefficient (N.s/m)";
+    case UK_DENSITY: return "a density (kg/m3)";
+    case UK_TIME: return "a time (s, ms)";
+    case UK_VELOCITY: return "a velocity (m/s, mm/s)";
+    case UK_FORCE: return "a force (N)";
+    case UK_CHOICE: return "one of the listed words";
+    case UK_TABLE: return "a table of 'TIME FLOW' pairs separated by ';'";
+    }
+    return "a value";
+}
+
+static const struct unit_def *unit_lookup(const char *symbol)
+{
+    for (size_t i = 0; i < N_UNITS; i++)
+        if (strcmp(unit_table[i].symbol, symbol) == 0)
+            return &unit_table[i];
+    return NULL;
+}
+
+double units_factor(enum unit_kind kind, const char *unit)
+{
+    const struct unit_def *u = unit_lookup(unit);
+    return (u && u->kind == kind) ? u->factor : 0.0;
+}
+
+/* Copies TEXT without leading and trailing blanks into out. */
+static void trim_copy(const char *text, char *out, size_t outlen)
+{
+    while (isspace((unsigned char)*text))
+        text++;
+    size_t n = strlen(text);
+    while (n > 0 && isspace((unsigned char)text[n - 1]))
+        n--;
+    if (n >= outlen)
+        n = outlen - 1;
+    memcpy(out, text, n);
+    out[n] = '\0';
+}
+
+int units_parse(const char *text, enum unit_kind kind, double *si,
+                char *err, size_t errlen)
+{
+    char buf[128];
+    trim_copy(text, buf, sizeof buf);
+    char *end;
+    errno = 0;
+    double number = strtod(buf, &end);
+    if (end == buf || errno == ERANGE || !isfinite(number)) {
+        snprintf(err, errlen, "expected %s, got '%s'", units_kind_describe(kind), buf);
+        return -1;
+    }
+    while (isspace((unsigned char)*end))
+        end++;
+    if (*end == '\0') {
+        if (kind == UK_NONE) {
+            *si = number;
+            return 0;
+        }
+        snprintf(err, errlen, "'%s' has no unit: expected %s", buf,
+                 units_kind_describe(kind));
+        return -1;
+    }
+    const struct unit_def *u = unit_lookup(end);
+    if (!u) {
+        snprintf(err, errlen, "unknown unit '%s': expected %s", end,
+                 units_kind_describe(kind));
+        return -1;
+    }
+    if (u->kind != kind) {
+        snprintf(err, errlen, "wrong kind of unit: '%s' is %s, expected %s", end,
+                 units_kind_describe(u->kind), units_kind_describe(kind));
+        return -1;
+    }
+    *si = number * u->factor;
+    return 0;
+}

@@ -1,0 +1,214 @@
+/* test_model.c — units, the parameter table, each flow and force law against
+ * a value worked by hand, and the analytic Jacobian against differences. */
+#include <math.h>
+#include <string.h>
+
+#include "harness.h"
+#include "model/params.h"
+#include "model/units.h"
+#include "model/valve.h"
+
+static void test_units(struct tally *t)
+{
+    double v;
+    char err[256];
+    CHECK(t, units_parse("14 mm", UK_LENGTH, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_NEAR(t, v, 0.014, 1e-15, "14 mm");
+    CHECK(t, units_parse("9.24 L/min", UK_FLOW, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_REL(t, v, 1.54e-4, 1e-12, "9.24 L/min");
+    CHECK(t, units_parse("32 cSt", UK_VISCOSITY, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_REL(t, v, 32e-6, 1e-12, "32 cSt");
+    CHECK(t, units_parse("20 deg", UK_ANGLE, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_REL(t, v, 0.3490658503988659, 1e-12, "20 deg");
+    CHECK(t, units_parse("62.1 N/mm", UK_STIFFNESS, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_REL(t, v, 62100, 1e-12, "62.1 N/mm");
+    CHECK(t, units_parse("1.5 L", UK_VOLUME, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_REL(t, v, 1.5e-3, 1e-12, "1.5 L");
+    CHECK(t, units_parse(" 100 bar ", UK_PRESSURE, &v, err, sizeof err) == 0, "%s", err);
+    CHECK_REL(t, v, 1e7, 1e-12, "100 bar");
+    CHECK(t, units_parse("0.62", UK_NONE, &v, err, sizeof err) == 0 && v == 0.62, "%s", err);
+
+    CHECK(t, units_parse("14", UK_LENGTH, &v, err, sizeof err) != 0 &&
+                 strstr(err, "has no unit"), "no unit: %s", err);
+    CHECK(t, units_parse("14 bar", UK_LENGTH, &v, err, sizeof err) != 0 &&
+                 strstr(err, "wrong kind of unit"), "wrong kind: %s", err);
+    CHECK(t, units_parse("14 furlong", UK_LENGTH, &v, err, sizeof err) != 0 &&
+                 strstr(err, "unknown unit"), "unknown unit: %s", err);
+    CHECK(t, units_parse("mm", UK_LENGTH, &v, err, sizeof err) != 0, "no number");
+}
+
+static void test_param_table(struct tally *t)
+{
+    size_t n;
+    const struct param_def *tab = param_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        CHECK(t, param_find(tab[i].name) == &tab[i], "name %s is not unique", tab[i].name);
+        CHECK(t, tab[i].desc && tab[i].desc[0] && tab[i].source, "%s undocumented", tab[i].name);
+        int dimensional = tab[i].kind != UK_NONE && tab[i].kind != UK_CHOICE &&
+                          tab[i].kind != UK_TABLE;
+        CHECK(t, !dimensional || units_factor(tab[i].kind, tab[i].unit) > 0,
+              "%s: display unit %s is not of its kind", tab[i].name, tab[i].unit);
+        if (tab[i].kind != UK_TABLE && tab[i].name[0] != 'x' && tab[i].name[0] != 'p')
+            CHECK(t, tab[i].def >= tab[i].min && tab[i].def <= tab[i].max,
+                  "%s: default outside its range", tab[i].name);
+    }
+    struct case_params cp;
+    params_defaults(&cp);
+    CHECK_NEAR(t, cp.valve.d_m, 14e-3, 1e-15, "default d_m (T1)");
+    CHECK_NEAR(t, cp.valve.k_p, 62100, 1e-9, "default k_p (T1)");
+    CHECK(t, cp.valve.variant == VARIANT_TWO_STAGE, "default variant");
+}
+
+/* The paper's valve at x0 = 2 mm with dp_t = 0.01 bar. */
+static void paper_model(struct valve_model *vm)
+{
+    struct case_params cp;
+    params_defaults(&cp);
+    valve_init(vm, &cp.valve, 2e-3, 1e3);
+}
+
+/* Hand values: model.md "Flows" worked with a pocket calculator (see the
+ * numbers' derivations in the comments). */
+static void test_flow_laws(struct tally *t)
+{
+    struct valve_model vm;
+    paper_model(&vm);
+    /* G = π d⁴ / (128 μ l), μ = 850 · 32e-6 = 0.0272 Pa·s */
+    CHECK_REL(t, vm.G_a, 1.5039027332212174e-10, 1e-12, "G_a, d 1 mm l 6 mm");
+    CHECK_REL(t, vm.G_b, 1.4437466238923686e-09, 1e-12, "G_b, d 2 mm l 10 mm");
+    CHECK_REL(t, vm.G_sc, 6.236985415215029e-10, 1e-12, "G_sc, d 1.2 mm l 3 mm");
+    /* G_h = π d_s h³ / (12 μ l_s) with d_s 4 mm, h 0.05 mm, l_s 5 mm */
+    CHECK_REL(t, vm.G_h, 9.62497749261579e-13, 1e-12, "G_h");
+
+    double s[VALVE_NSTATE] = {0};
+    s[S_P1] = 100e5, s[S_P2] = 95e5, s[S_PSC] = 95e5, s[S_P3] = 90e5, s[S_PDC] = 89e5;
+    s[S_Y] = 0.05e-3, s[S_X] = 0.1e-3;
+    struct valve_flows q;
+    valve_flows(&vm, s, 1.54e-4, &q);
+    CHECK_REL(t, q.Q2, 7.519513666106087e-05, 1e-12, "Q2 at 5 bar across orifice 7");
+    CHECK_REL(t, q.Qdc, 9.62497749261579e-08, 1e-12, "Qdc at 1 bar across the clearance");
+    /* Q4 = Cd A_po √(2/ρ) r(p3); A_po(0.1 mm) = 5.3379e-7 m² */
+    CHECK_REL(t, valve_area_pilot(&vm, 0.1e-3), 5.337906470575778e-07, 1e-12, "A_po");
+    CHECK_REL(t, q.Q4, 4.816032819018589e-05, 1e-11, "Q4 at 90 bar, x 0.1 mm");
+    CHECK_REL(t, q.Q5, 0.00014762296339623364, 1e-11, "Q5 at 100 bar, y 0.05 mm");
+    CHECK(t, q.Qsc == 0.0, "no passage flow without a pressure difference");
+    CHECK(t, valve_area_main(&vm, -1e-4) == 0.0, "a closed seat has no area");
+
+    /* r(dp) is odd, √dp far from zero, and √dp_t / 2^¼ at dp_t */
+    CHECK_REL(t, valve_sqrt_smooth(1e3, 1e3), 26.591479484724942, 1e-12, "r(dp_t)");
+    CHECK(t, valve_sqrt_smooth(0, 1e3) == 0.0, "r(0) = 0");
+    CHECK_REL(t, valve_sqrt_smooth(-5e6, 1e3), -sqrt(5e6), 1e-7, "r odd, -50 bar");
+}
+
+static void test_force_laws(struct tally *t)
+{
+    struct valve_model vm;
+    paper_model(&vm);
+    double s[VALVE_NSTATE] = {0};
+    s[S_P1] = 100e5, s[S_PSC] = 96e5, s[S_P3] = 90e5, s[S_PDC] = 89e5;
+    s[S_Y] = 0.05e-3, s[S_X] = 0.1e-3;
+    /* 4 bar over A_m = 153.94 mm² is 61.58 N, less spring 67.34 N, less flow
+     * force C_fm p1 y = 8.45 N */
+    CHECK_REL(t, valve_force_main(&vm, s), -14.2131815019194, 1e-10, "main force");
+    /* 90 bar on the annulus, 89 bar on A_s, spring 130.4 N, flow force 3.2 N */
+    CHECK_REL(t, valve_force_pilot(&vm, s), 41.55483165828751, 1e-10, "pilot force");
+}
+
+/* Central differences of valve_rhs, column by column; forward differences
+ * for a poppet at its seat, which can only move up. */
+static void fd_jacobian(const struct valve_model *vm, const struct valve_modes *modes,
+                        const double s[VALVE_NSTATE], double J[VALVE_NSTATE][VALVE_NSTATE])
+{
+    static const double scale[VALVE_NSTATE] = {1e5, 1e5, 1e5, 1e5, 1e5, 1e-4, 1e-2, 1e-4, 1e-2};
+    for (int j = 0; j < VALVE_NSTATE; j++) {
+        double sp[VALVE_NSTATE], sm[VALVE_NSTATE], fp[VALVE_NSTATE], fm[VALVE_NSTATE];
+        double h = 1e-6 * (fabs(s[j]) + scale[j]);
+        memcpy(sp, s, sizeof sp);
+        memcpy(sm, s, sizeof sm);
+        int at_seat = (j == S_Y || j == S_X) && s[j] == 0.0;
+        sp[j] += h;
+        if (!at_seat)
+            sm[j] -= h;
+        valve_rhs(vm, modes, 1.54e-4, sp, fp);
+        valve_rhs(vm, modes, 1.54e-4, sm, fm);
+        for (int i = 0; i < VALVE_NSTATE; i++)
+            J[i][j] = (fp[i] - fm[i]) / (at_seat ? h : 2 * h);
+    }
+}
+
+static void check_jacobian(struct tally *t, const struct valve_model *vm,
+                           struct valve_modes modes, const double s[VALVE_NSTATE],
+                           const char *where)
+{
+    double Ja[VALVE_NSTATE][VALVE_NSTATE], Jd[VALVE_NSTATE][VALVE_NSTATE];
+    valve_jacobian(vm, &modes, s, Ja);
+    fd_jacobian(vm, &modes, s, Jd);
+    int bad = 0;
+    for (int i = 0; i < VALVE_NSTATE; i++) {
+        double row_max = 0;
+        for (int j = 0; j < VALVE_NSTATE; j++)
+            row_max = fmax(row_max, fabs(Jd[i][j]));
+        for (int j = 0; j < VALVE_NSTATE; j++) {
+            double tol = 1e-5 * fabs(Jd[i][j]) + 1e-8 * row_max;
+            if (fabs(Ja[i][j] - Jd[i][j]) > tol) {
+                bad++;
+                fprintf(stderr, "  %s: J[%d][%d] analytic %.8g, differences %.8g\n", where,
+                        i, j, Ja[i][j], Jd[i][j]);
+            }
+        }
+    }
+    CHECK(t, bad == 0, "%s: %d Jacobian entries differ", where, bad);
+}
+
+static void test_jacobian(struct tally *t)
+{
+    struct valve_model vm;
+    paper_model(&vm);
+    double seated[VALVE_NSTATE] = {60e5, 59.9e5, 59.9e5, 59.8e5, 59.8e5, 0, 0, 0, 0};
+    check_jacobian(t, &vm, (struct valve_modes){POPPET_SEATED, POPPET_SEATED}, seated,
+                   "seated");
+    double open[VALVE_NSTATE] = {100e5, 96e5, 96.5e5, 95e5, 94e5, 0.05e-3, 0.02, 0.12e-3, -0.01};
+    check_jacobian(t, &vm, (struct valve_modes){POPPET_FREE, POPPET_FREE}, open, "open");
+    double at_stop[VALVE_NSTATE] = {150e5, 80e5, 81e5, 79e5, 79e5, 3e-3, 0, 0.3e-3, 0.05};
+    check_jacobian(t, &vm, (struct valve_modes){POPPET_AT_STOP, POPPET_FREE}, at_stop,
+                   "main at stop");
+
+    struct case_params cp;
+    params_defaults(&cp);
+    cp.valve.variant = VARIANT_DIRECT;
+    valve_init(&vm, &cp.valve, 2e-3, 1e3);
+    double direct[VALVE_NSTATE] = {100e5, 0, 0, 0, 0, 0, 0, 0.2e-3, 0.01};
+    check_jacobian(t, &vm, (struct valve_modes){POPPET_SEATED, POPPET_FREE}, direct,
+                   "direct-acting");
+    cp.valve.variant = VARIANT_NO_SPOOL;
+    valve_init(&vm, &cp.valve, 2e-3, 1e3);
+    check_jacobian(t, &vm, (struct valve_modes){POPPET_FREE, POPPET_FREE}, open, "no spool");
+}
+
+/* Continuity conserves volume: with all chambers at one pressure the
+ * internal flows vanish, and only Q1, the seats and the boundaries remain. */
+static void test_continuity(struct tally *t)
+{
+    struct valve_model vm;
+    paper_model(&vm);
+    double s[VALVE_NSTATE] = {50e5, 50e5, 50e5, 50e5, 50e5, 0, 0, 0, 0};
+    double ds[VALVE_NSTATE];
+    valve_rhs(&vm, &(struct valve_modes){POPPET_SEATED, POPPET_SEATED}, 1.54e-4, s, ds);
+    CHECK_REL(t, ds[S_P1], 1.5e9 / 1.5e-3 * 1.54e-4, 1e-12, "dp1/dt = β Q1 / V1");
+    for (int i = S_P2; i <= S_PDC; i++)
+        CHECK(t, ds[i] == 0.0, "chamber %d at rest", i);
+    CHECK(t, ds[S_Y] == 0 && ds[S_VY] == 0 && ds[S_X] == 0 && ds[S_VX] == 0,
+          "seated poppets hold still");
+}
+
+int main(void)
+{
+    struct tally t = {0};
+    test_units(&t);
+    test_param_table(&t);
+    test_flow_laws(&t);
+    test_force_laws(&t);
+    test_jacobian(&t);
+    test_continuity(&t);
+    return tally_report(&t, "model");
+}
