@@ -13,6 +13,7 @@ static const char usage[] =
     "  prv run CASE [-o DIR] [--set KEY=VALUE]...   run a case; writes DIR/NAME.csv\n"
     "                                               and DIR/NAME.metrics.json\n"
     "  prv params                                   the parameter table\n"
+    "  prv calibrate FILE                           fit parameters to stated targets\n"
     "  prv --help | --version\n"
     "\n"
     "exit codes: 0 ok, 1 bad input, 2 solver failure\n";
@@ -38,6 +39,8 @@ int main(int argc, char **argv)
         return cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "params"))
         return cmd_params(argc - 1, argv + 1);
+    if (!strcmp(cmd, "calibrate"))
+        return cmd_calibrate(argc - 1, argv + 1);
     fprintf(stderr, "prv: unknown command '%s'\n\n%s", cmd, usage);
     return 1;
 }

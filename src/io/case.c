@@ -252,6 +252,26 @@ static int apply_one(struct case_def *cd, struct apply_state *as, const char *se
     return 0;
 }
 
+/* [valve] calibrated = d_a d_b ...: names of parameters, nothing else. */
+static int read_calibrated(struct case_def *cd, const struct ini_entry *e, const char *file,
+                           char *err, size_t errlen)
+{
+    char names[256];
+    copy_str(names, sizeof names, e->value);
+    memset(cd->calibrated, 0, sizeof cd->calibrated);
+    char *save = NULL;
+    for (char *w = strtok_r(names, " ,\t", &save); w; w = strtok_r(NULL, " ,\t", &save)) {
+        const struct param_def *d = param_find(w);
+        if (!d) {
+            char msg[128];
+            snprintf(msg, sizeof msg, "'%s' is not a parameter", w);
+            return entry_error(err, errlen, file, e->line, "valve", "calibrated", msg);
+        }
+        cd->calibrated[param_index(d)] = 1;
+    }
+    return 0;
+}
+
 static int apply_doc(struct case_def *cd, const struct ini_doc *doc, char *err, size_t errlen)
 {
     struct apply_state as = {.file = doc->path};
@@ -259,6 +279,11 @@ static int apply_doc(struct case_def *cd, const struct ini_doc *doc, char *err, 
         const struct ini_entry *e = &doc->entries[k];
         if (strcmp(e->section, "case") == 0)
             continue; /* read by read_case_section */
+        if (!strcmp(e->section, "valve") && !strcmp(e->key, "calibrated")) {
+            if (read_calibrated(cd, e, doc->path, err, errlen) != 0)
+                return -1;
+            continue;
+        }
         if (apply_one(cd, &as, e->section, e->key, e->value, e->line, err, errlen) != 0)
             return -1;
     }

@@ -4,7 +4,8 @@
  * [main], [pilot], [spool], [orifices], [volumes] and [setting]. A case file
  * has a [case] section naming its valve file and what to run, and may
  * override any parameter in the same sections, and set [input] and [solver].
- * --set KEY=VALUE overrides come last. Every value is checked against the one
+ * --set KEY=VALUE overrides come last. [valve] calibrated = NAME NAME ...
+ * lists the values that `prv calibrate` fitted (model.md: A values). Every value is checked against the one
  * parameter table (model/params.h); an error names the file, the line and the
  * key, and says what was expected. */
 #ifndef PRV_CASE_H
@@ -29,6 +30,7 @@ struct case_def {
     char title[256];
     struct case_params params;
     struct param_origin origin[128]; /* by index in the parameter table */
+    unsigned char calibrated[128];   /* 1 where [valve] calibrated lists it */
 };
 
 /* Loads PATH (a case file) with its valve file and the overrides in sets

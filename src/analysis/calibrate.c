@@ -1,0 +1,607 @@
+/* calibrate.c — Nelder–Mead over bounded parameters against stated targets. */
+#include "analysis/calibrate.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_multimin.h>
+#include <gsl/gsl_qrng.h>
+#include <ini.h>
+
+#include "analysis/steady.h"
+#include "analysis/transient.h"
+#include "io/atomic.h"
+
+#define NAN_MISFIT 100.0 /* a measure that does not exist: ten tolerances off */
+#define RIPPLE_FROM 0.2  /* s: "the vibration disappeared after 0.2 s" */
+
+/* ---- Reading the file ------------------------------------------------------ */
+
+struct cal_reader {
+    struct calibration *cal;
+    char *err;
+    size_t errlen;
+    int failed;
+};
+
+static int reader_fail(struct cal_reader *r, const char *section, const char *key,
+                       const char *msg)
+{
+    if (!r->failed)
+        snprintf(r->err, r->errlen, "%s: [%s] %s: %s", r->cal->path, section, key, msg);
+    r->failed = 1;
+    return 0;
+}
+
+static int read_param(struct cal_reader *r, const char *key, const char *value)
+{
+    struct calibration *cal = r->cal;
+    const struct param_def *d = param_find(key);
+    if (!d || d->kind == UK_CHOICE || d->kind == UK_TABLE)
+        return reader_fail(r, "parameters", key, "not a numeric parameter");
+    if (cal->n_params == CAL_MAX_PARAMS)
+        return reader_fail(r, "parameters", key, "too many parameters");
+    char lo_text[96], hi_text[96], msg[256];
+    const char *dots = strstr(value, "..");
+    if (!dots || (size_t)(dots - value) >= sizeof lo_text)
+        return reader_fail(r, "parameters", key, "expected 'LOW UNIT .. HIGH UNIT'");
+    memcpy(lo_text, value, (size_t)(dots - value));
+    lo_text[dots - value] = '\0';
+    snprintf(hi_text, sizeof hi_text, "%s", dots + 2);
+    struct cal_param *cp = &cal->params[cal->n_params];
+    if (units_parse(lo_text, d->kind, &cp->lo, msg, sizeof msg) != 0 ||
+        units_parse(hi_text, d->kind, &cp->hi, msg, sizeof msg) != 0)
+        return reader_fail(r, "parameters", key, msg);
+    if (!(cp->lo < cp->hi) || cp->lo < d->min || cp->hi > d->max)
+        return reader_fail(r, "parameters", key, "bounds must rise and lie in the parameter's range");
+    cp->def = d;
+    cal->n_params++;
+    return 1;
+}
+
+static int find_run(const struct calibration *cal, const char *name)
+{
+    for (int i = 0; i < cal->n_runs; i++)
+        if (strcmp(cal->runs[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* "run.metric" or a number. */
+static int parse_operand(const struct calibration *cal, const char *text, struct cal_operand *op)
+{
+    char *end;
+    op->number = strtod(text, &end);
+    if (end != text && *end == '\0') {
+        op->run = -1;
+        return 0;
+    }
+    const char *dot = strchr(text, '.');
+    if (!dot || dot == text)
+        return -1;
+    char run[32];
+    size_t n = (size_t)(dot - text);
+    if (n >= sizeof run)
+        return -1;
+    memcpy(run, text, n);
+    run[n] = '\0';
+    op->run = find_run(cal, run);
+    snprintf(op->metric, sizeof op->metric, "%s", dot + 1);
+    return op->run < 0 ? -1 : 0;
+}
+
+static int known_metric(const char *name);
+
+static int read_target(struct cal_reader *r, const char *key, const char *value)
+{
+    struct calibration *cal = r->cal;
+    if (cal->n_targets == CAL_MAX_TARGETS)
+        return reader_fail(r, "targets", key, "too many targets");
+    struct cal_target *t = &cal->targets[cal->n_targets];
+    memset(t, 0, sizeof *t);
+    snprintf(t->name, sizeof t->name, "%s", key);
+    snprintf(t->text, sizeof t->text, "%s", value);
+    char a[96], op[8], b[96], c[96], d[96];
+    int n = sscanf(value, "%95s %7s %95s %95s %95s", a, op, b, c, d);
+    int ok = n >= 3 && parse_operand(cal, a, &t->lhs) == 0 && t->lhs.run >= 0 &&
+             known_metric(t->lhs.metric);
+    if (ok && !strcmp(op, "~") && n == 5 && !strcmp(c, "+-")) {
+        t->kind = CAL_VALUE;
+        t->value = atof(b);
+        t->tol = atof(d);
+        ok = t->tol > 0;
+    } else if (ok && !strcmp(op, "in") && n == 5 && !strcmp(c, "..")) {
+        t->kind = CAL_RANGE;
+        t->lo = atof(b);
+        t->hi = atof(d);
+        ok = t->lo < t->hi;
+    } else if (ok && (!strcmp(op, ">") || !strcmp(op, "<")) && n == 3) {
+        t->kind = op[0] == '>' ? CAL_GREATER : CAL_LESS;
+        ok = parse_operand(cal, b, &t->rhs) == 0 && (t->rhs.run < 0 || known_metric(t->rhs.metric));
+    } else {
+        ok = 0;
+    }
+    if (!ok)
+        return reader_fail(r, "targets", key, "expected 'RUN.MEASURE ~ V +- TOL', "
+                           "'RUN.MEASURE in LO .. HI' or 'RUN.MEASURE > RUN.MEASURE|NUMBER'");
+    cal->n_targets++;
+    return 1;
+}
+
+static int read_entry(void *user, const char *section, const char *key, const char *value)
+{
+    struct cal_reader *r = user;
+    struct calibration *cal = r->cal;
+    if (!strcmp(section, "calibration")) {
+        if (!strcmp(key, "base"))
+            snprintf(cal->base_path, sizeof cal->base_path, "%s", value);
+        else if (!strcmp(key, "record"))
+            snprintf(cal->record_path, sizeof cal->record_path, "%s", value);
+        else if (!strcmp(key, "max_evals"))
+            cal->max_evals = atoi(value);
+        else if (!strcmp(key, "sobol_points"))
+            cal->sobol_points = atoi(value);
+        else
+            return reader_fail(r, section, key,
+                               "unknown key: expected base, record, max_evals or sobol_points");
+        return 1;
+    }
+    if (!strcmp(section, "parameters"))
+        return read_param(r, key, value);
+    if (!strcmp(section, "runs")) {
+        if (cal->n_runs == CAL_MAX_RUNS)
+            return reader_fail(r, section, key, "too many runs");
+        struct cal_run *run = &cal->runs[cal->n_runs++];
+        snprintf(run->name, sizeof run->name, "%s", key);
+        snprintf(run->overrides, sizeof run->overrides, "%s", value);
+        return 1;
+    }
+    if (!strcmp(section, "targets"))
+        return read_target(r, key, value);
+    return reader_fail(r, section, key, "unknown section");
+}
+
+/* The directory of PATH joined with a relative NAME. */
+static void beside(const char *path, const char *name, char *out, size_t outlen)
+{
+    const char *slash = strrchr(path, '/');
+    int n = slash ? (int)(slash - path + 1) : 0;
+    if (name[0] == '/')
+        n = 0;
+    if (snprintf(out, outlen, "%.*s%s", n, path, name) >= (int)outlen)
+        out[0] = '\0';
+}
+
+static int load_runs(struct calibration *cal, char *err, size_t errlen)
+{
+    char base[CASE_PATH_MAX];
+    beside(cal->path, cal->base_path, base, sizeof base);
+    for (int i = 0; i < cal->n_runs; i++) {
+        struct cal_run *run = &cal->runs[i];
+        char words[256];
+        const char *sets[16];
+        int n_sets = 0;
+        snprintf(words, sizeof words, "%s", run->overrides);
+        char *save = NULL;
+        for (char *w = strtok_r(words, " \t", &save); w && n_sets < 16;
+             w = strtok_r(NULL, " \t", &save))
+            sets[n_sets++] = w;
+        run->cd = malloc(sizeof *run->cd);
+        if (!run->cd)
+            return snprintf(err, errlen, "out of memory"), -1;
+        char msg[1024];
+        if (case_load(base, sets, n_sets, run->cd, msg, sizeof msg) != 0) {
+            snprintf(err, errlen, "%s: run %s: %s", cal->path, run->name, msg);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int cal_load(const char *path, struct calibration *cal, char *err, size_t errlen)
+{
+    memset(cal, 0, sizeof *cal);
+    snprintf(cal->path, sizeof cal->path, "%s", path);
+    cal->max_evals = 200;
+    cal->sobol_points = 64;
+    struct cal_reader r = {cal, err, errlen, 0};
+    int rc = ini_parse(path, read_entry, &r);
+    if (rc < 0)
+        return snprintf(err, errlen, "%s: cannot open", path), -1;
+    if (r.failed)
+        return -1;
+    if (rc > 0)
+        return snprintf(err, errlen, "%s:%d: syntax error", path, rc), -1;
+    if (!cal->base_path[0] || !cal->n_params || !cal->n_runs || !cal->n_targets)
+        return snprintf(err, errlen, "%s: needs a base case, parameters, runs and targets",
+                        path), -1;
+    if (load_runs(cal, err, errlen) != 0)
+        return -1;
+    for (int i = 0; i < cal->n_params; i++) {
+        struct cal_param *p = &cal->params[i];
+        p->start = param_get(&cal->runs[0].cd->params, p->def);
+        p->best = p->start;
+    }
+    return 0;
+}
+
+void cal_free(struct calibration *cal)
+{
+    for (int i = 0; i < cal->n_runs; i++)
+        free(cal->runs[i].cd);
+    memset(cal, 0, sizeof *cal);
+}
+
+/* ---- Measures --------------------------------------------------------------- */
+
+static const struct {
+    const char *name;
+    size_t offset;
+} metric_names[] = {
+    {"t_settle_ms", offsetof(struct cal_measures, t_settle_ms)},
+    {"overshoot_bar", offsetof(struct cal_measures, overshoot_bar)},
+    {"overshoot_pct", offsetof(struct cal_measures, overshoot_pct)},
+    {"t_peak_ms", offsetof(struct cal_measures, t_peak_ms)},
+    {"period_ms", offsetof(struct cal_measures, period_ms)},
+    {"amplitude_ratio", offsetof(struct cal_measures, amplitude_ratio)},
+    {"zeta", offsetof(struct cal_measures, zeta)},
+    {"p_settled_bar", offsetof(struct cal_measures, p_settled_bar)},
+    {"override_bar", offsetof(struct cal_measures, override_bar)},
+    {"main_opening_bar", offsetof(struct cal_measures, main_opening_bar)},
+    {"ripple_late_bar", offsetof(struct cal_measures, ripple_late_bar)},
+};
+#define N_METRICS (sizeof metric_names / sizeof metric_names[0])
+
+static int metric_index(const char *name)
+{
+    for (size_t i = 0; i < N_METRICS; i++)
+        if (!strcmp(metric_names[i].name, name))
+            return (int)i;
+    return -1;
+}
+
+static int known_metric(const char *name) { return metric_index(name) >= 0; }
+
+double cal_operand_value(const struct cal_operand *op, const struct cal_measures m[])
+{
+    if (op->run < 0)
+        return op->number;
+    const struct cal_measures *cm = &m[op->run];
+    if (!cm->ok)
+        return NAN;
+    int i = metric_index(op->metric);
+    return *(const double *)(const void *)((const char *)cm + metric_names[i].offset);
+}
+
+static double late_ripple(const struct trace *tr, double p_settled)
+{
+    double worst = 0.0;
+    for (size_t i = 0; i < tr->n; i++)
+        if (tr->col[TR_T][i] >= RIPPLE_FROM)
+            worst = fmax(worst, fabs(tr->col[TR_P1][i] - p_settled));
+    return worst;
+}
+
+static void measure_run(const struct case_def *cd, struct cal_measures *out)
+{
+    struct transient tr;
+    char err[1024];
+    memset(out, 0, sizeof *out);
+    if (transient_run(cd, &tr, err, sizeof err) != TRANSIENT_OK) {
+        transient_free(&tr);
+        return;
+    }
+    const struct metrics *m = &tr.metrics;
+    const struct valve_model *vm = &tr.vm;
+    struct steady_point pt;
+    double p_static = steady_solve(vm, cd->params.input.Q1, &pt, err, sizeof err) == 0 ? pt.p1 : NAN;
+    out->ok = 1;
+    out->t_settle_ms = m->t_settle * 1e3;
+    out->overshoot_bar = m->overshoot * 1e-5;
+    out->overshoot_pct = m->overshoot_pct;
+    out->t_peak_ms = m->t_peak * 1e3;
+    out->period_ms = m->period * 1e3;
+    out->amplitude_ratio = m->amplitude_ratio;
+    out->zeta = m->zeta;
+    out->p_settled_bar = m->p_settled * 1e-5;
+    out->override_bar = (p_static - vm->p.k_p * vm->x0 / vm->A_p) * 1e-5;
+    out->main_opening_bar = vm->has_main ? vm->p.k_m * vm->p.y0 / vm->A_m * 1e-5 : NAN;
+    out->ripple_late_bar = late_ripple(&tr.sim.trace, m->p_settled) * 1e-5;
+    transient_free(&tr);
+}
+
+/* ---- Parallel evaluation ----------------------------------------------------- */
+
+struct eval_job {
+    const struct calibration *cal;
+    const double *values;
+    struct cal_measures *out;
+    pthread_mutex_t lock;
+    int next;
+};
+
+static void *eval_worker(void *arg)
+{
+    struct eval_job *job = arg;
+    struct case_def *cd = malloc(sizeof *cd);
+    for (;;) {
+        pthread_mutex_lock(&job->lock);
+        int i = job->next++;
+        pthread_mutex_unlock(&job->lock);
+        if (i >= job->cal->n_runs || !cd)
+            break;
+        *cd = *job->cal->runs[i].cd;
+        for (int k = 0; k < job->cal->n_params; k++)
+            param_set(&cd->params, job->cal->params[k].def, job->values[k]);
+        measure_run(cd, &job->out[i]);
+    }
+    free(cd);
+    return NULL;
+}
+
+int cal_evaluate(const struct calibration *cal, const double values[],
+                 struct cal_measures out[], char *err, size_t errlen)
+{
+    struct eval_job job = {cal, values, out, PTHREAD_MUTEX_INITIALIZER, 0};
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    int n_threads = cores < 1 ? 1 : (cores > cal->n_runs ? cal->n_runs : (int)cores);
+    pthread_t threads[CAL_MAX_RUNS];
+    int started = 0;
+    for (int i = 0; i < n_threads; i++)
+        if (pthread_create(&threads[i], NULL, eval_worker, &job) == 0)
+            started++;
+    if (started == 0)
+        eval_worker(&job);
+    for (int i = 0; i < started; i++)
+        pthread_join(threads[i], NULL);
+    (void)err, (void)errlen;
+    return 0;
+}
+
+/* ---- Objective -------------------------------------------------------------- */
+
+static double target_misfit(const struct cal_target *t, const struct cal_measures m[], int *met)
+{
+    double a = cal_operand_value(&t->lhs, m);
+    double b = t->kind >= CAL_GREATER ? cal_operand_value(&t->rhs, m) : 0.0;
+    *met = 0;
+    if (isnan(a) || isnan(b))
+        return NAN_MISFIT;
+    switch (t->kind) {
+    case CAL_VALUE: {
+        double z = (a - t->value) / t->tol;
+        *met = fabs(z) <= 1.0;
+        return z * z;
+    }
+    case CAL_RANGE: {
+        double width = t->hi - t->lo;
+        double out = a < t->lo ? t->lo - a : (a > t->hi ? a - t->hi : 0.0);
+        *met = out == 0.0;
+        return (out / (0.25 * width)) * (out / (0.25 * width));
+    }
+    default: {
+        double diff = t->kind == CAL_GREATER ? a - b : b - a;
+        double scale = fmax(fabs(b), 1e-9);
+        *met = diff > 0.0;
+        /* A trend wants a clear margin: 2 % of the compared value. */
+        double shortfall = fmax(0.0, 0.02 - diff / scale);
+        return (shortfall / 0.02) * (shortfall / 0.02);
+    }
+    }
+}
+
+double cal_objective(const struct calibration *cal, const struct cal_measures m[], int met[])
+{
+    double sum = 0.0;
+    for (int i = 0; i < cal->n_targets; i++) {
+        int ok;
+        sum += target_misfit(&cal->targets[i], m, &ok);
+        if (met)
+            met[i] = ok;
+    }
+    return sum;
+}
+
+/* ---- Minimisation ----------------------------------------------------------- */
+
+struct min_ctx {
+    struct calibration *cal;
+    FILE *log;
+    int evals;
+    double best_f;
+};
+
+static double to_value(const struct cal_param *p, double u)
+{
+    return p->lo + (p->hi - p->lo) * 0.5 * (1.0 + tanh(u));
+}
+
+static double to_u(const struct cal_param *p, double v)
+{
+    double w = 2.0 * (v - p->lo) / (p->hi - p->lo) - 1.0;
+    if (w > 0.999) w = 0.999;
+    if (w < -0.999) w = -0.999;
+    return atanh(w);
+}
+
+static double objective_fn(const gsl_vector *u, void *params)
+{
+    struct min_ctx *mc = params;
+    struct calibration *cal = mc->cal;
+    double values[CAL_MAX_PARAMS];
+    for (int k = 0; k < cal->n_params; k++)
+        values[k] = to_value(&cal->params[k], gsl_vector_get(u, (size_t)k));
+    struct cal_measures m[CAL_MAX_RUNS];
+    char err[256];
+    cal_evaluate(cal, values, m, err, sizeof err);
+    double f = cal_objective(cal, m, NULL);
+    mc->evals++;
+    if (f < mc->best_f) {
+        mc->best_f = f;
+        for (int k = 0; k < cal->n_params; k++)
+            cal->params[k].best = values[k];
+        fprintf(mc->log, "  eval %3d  objective %.5g  ", mc->evals, f);
+        for (int k = 0; k < cal->n_params; k++)
+            fprintf(mc->log, " %s=%.5g%s", cal->params[k].def->name,
+                    param_display(cal->params[k].def, values[k]),
+                    cal->params[k].def->unit ? cal->params[k].def->unit : "");
+        fputc('\n', mc->log);
+        fflush(mc->log);
+    }
+    return f;
+}
+
+/* The start values and a Sobol sequence over the bounds: the simplex then
+ * starts from the best of them. A local search from the A values alone stalls
+ * where every run rings and no settling time exists. */
+static void global_stage(struct min_ctx *mc, gsl_vector *u, int n_points)
+{
+    struct calibration *cal = mc->cal;
+    size_t n = (size_t)cal->n_params;
+    gsl_vector *trial = gsl_vector_alloc(n);
+    gsl_qrng *q = gsl_qrng_alloc(gsl_qrng_sobol, (unsigned)n);
+    double best = objective_fn(u, mc);
+    for (int i = 0; trial && q && i < n_points; i++) {
+        double unit[CAL_MAX_PARAMS];
+        gsl_qrng_get(q, unit);
+        for (size_t k = 0; k < n; k++) {
+            const struct cal_param *p = &cal->params[k];
+            gsl_vector_set(trial, k, to_u(p, p->lo + unit[k] * (p->hi - p->lo)));
+        }
+        double f = objective_fn(trial, mc);
+        if (f < best) {
+            best = f;
+            gsl_vector_memcpy(u, trial);
+        }
+    }
+    if (q)
+        gsl_qrng_free(q);
+    if (trial)
+        gsl_vector_free(trial);
+}
+
+/* Four significant digits in the display unit: what goes into a valve file. */
+static double round_for_file(const struct param_def *d, double si)
+{
+    double shown = param_display(d, si);
+    if (shown == 0.0)
+        return 0.0;
+    double digits = pow(10.0, 3 - floor(log10(fabs(shown))));
+    double factor = d->unit ? units_factor(d->kind, d->unit) : 1.0;
+    return round(shown * digits) / digits * factor;
+}
+
+int cal_minimise(struct calibration *cal, FILE *log, double *objective,
+                 char *err, size_t errlen)
+{
+    size_t n = (size_t)cal->n_params;
+    struct min_ctx mc = {cal, log, 0, INFINITY};
+    gsl_multimin_function fn = {objective_fn, n, &mc};
+    gsl_vector *u = gsl_vector_alloc(n), *step = gsl_vector_alloc(n);
+    gsl_multimin_fminimizer *s = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, n);
+    if (!u || !step || !s) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    for (size_t k = 0; k < n; k++) {
+        gsl_vector_set(u, k, to_u(&cal->params[k], cal->params[k].start));
+        gsl_vector_set(step, k, 0.4);
+    }
+    fprintf(log, "  global stage: %d Sobol points over the bounds\n", cal->sobol_points);
+    global_stage(&mc, u, cal->sobol_points);
+    fprintf(log, "  local stage: Nelder-Mead simplex\n");
+    int status = gsl_multimin_fminimizer_set(s, &fn, u, step);
+    while (status == GSL_SUCCESS && mc.evals < cal->sobol_points + cal->max_evals) {
+        status = gsl_multimin_fminimizer_iterate(s);
+        if (status != GSL_SUCCESS)
+            break;
+        status = gsl_multimin_test_size(gsl_multimin_fminimizer_size(s), 1e-3);
+        if (status == GSL_SUCCESS)
+            break;
+        status = GSL_SUCCESS;
+    }
+    *objective = mc.best_f;
+    for (size_t k = 0; k < n; k++)
+        cal->params[k].best = round_for_file(cal->params[k].def, cal->params[k].best);
+    fprintf(log, "  %d evaluations, objective %.5g\n", mc.evals, mc.best_f);
+    gsl_multimin_fminimizer_free(s);
+    gsl_vector_free(u);
+    gsl_vector_free(step);
+    return mc.evals;
+}
+
+/* ---- Record ----------------------------------------------------------------- */
+
+static void fmt_value(double v, char *out, size_t outlen)
+{
+    if (isnan(v))
+        snprintf(out, outlen, "none");
+    else
+        snprintf(out, outlen, "%.4g", v);
+}
+
+static void record_params(FILE *fp, const struct calibration *cal)
+{
+    fprintf(fp, "| parameter | start | calibrated | bounds |\n|---|---|---|---|\n");
+    for (int k = 0; k < cal->n_params; k++) {
+        const struct cal_param *p = &cal->params[k];
+        const char *unit = p->def->unit ? p->def->unit : "";
+        fprintf(fp, "| %s | %.4g %s | %.4g %s | %.4g .. %.4g %s |\n", p->def->name,
+                param_display(p->def, p->start), unit, param_display(p->def, p->best), unit,
+                param_display(p->def, p->lo), param_display(p->def, p->hi), unit);
+    }
+}
+
+static void record_targets(FILE *fp, const struct calibration *cal,
+                           const struct cal_measures m[], const int met[])
+{
+    fprintf(fp, "| target | statement | model | met |\n|---|---|---|---|\n");
+    for (int i = 0; i < cal->n_targets; i++) {
+        const struct cal_target *t = &cal->targets[i];
+        char lhs[32], rhs[32];
+        fmt_value(cal_operand_value(&t->lhs, m), lhs, sizeof lhs);
+        fmt_value(t->kind >= CAL_GREATER ? cal_operand_value(&t->rhs, m) : NAN, rhs, sizeof rhs);
+        if (t->kind >= CAL_GREATER)
+            fprintf(fp, "| %s | `%s` | %s %s %s | %s |\n", t->name, t->text, lhs,
+                    t->kind == CAL_GREATER ? "vs" : "vs", rhs, met[i] ? "yes" : "**no**");
+        else
+            fprintf(fp, "| %s | `%s` | %s | %s |\n", t->name, t->text, lhs,
+                    met[i] ? "yes" : "**no**");
+    }
+}
+
+int cal_write_record(const struct calibration *cal, double objective, int evals,
+                     char *err, size_t errlen)
+{
+    double values[CAL_MAX_PARAMS];
+    for (int k = 0; k < cal->n_params; k++)
+        values[k] = cal->params[k].best;
+    struct cal_measures m[CAL_MAX_RUNS];
+    int met[CAL_MAX_TARGETS];
+    cal_evaluate(cal, values, m, err, errlen);
+    double f = cal_objective(cal, m, met);
+    char path[CASE_PATH_MAX];
+    beside(cal->path, cal->record_path, path, sizeof path);
+    struct atomic_file af;
+    if (atomic_open(&af, path) != 0)
+        return snprintf(err, errlen, "%s: cannot write", path), -1;
+    int n_met = 0;
+    for (int i = 0; i < cal->n_targets; i++)
+        n_met += met[i];
+    fprintf(af.fp, "# Calibration record\n\nWritten by `prv calibrate %s`: GSL Nelder–Mead "
+            "simplex (nmsimplex2) started from the best of %d Sobol points, %d evaluations in all. Objective: %.5g with the values "
+            "rounded to four digits as they stand in the valve file (search best %.5g); "
+            "%d of %d targets met.\n\n", cal->path, cal->sobol_points, evals, f, objective, n_met, cal->n_targets);
+    fprintf(af.fp, "## Parameters\n\n");
+    record_params(af.fp, cal);
+    fprintf(af.fp, "\n## Targets\n\nEach target against the model with the calibrated values. "
+            "A target that is not met is not reproduced by the model.\n\n");
+    record_targets(af.fp, cal, m, met);
+    if (atomic_commit(&af) != 0)
+        return snprintf(err, errlen, "%s: cannot write", path), -1;
+    return 0;
+}

@@ -1,0 +1,101 @@
+/* calibrate.h — fitting the assumed (A) parameters to the paper's stated
+ * numbers (model.md "What the paper reports") with GSL's Nelder–Mead simplex.
+ *
+ * A calibration file names a base case, the parameters to vary with their
+ * bounds, a set of runs (the base case with overrides), and targets on the
+ * runs' measures:
+ *
+ *   [calibration]  base = transient-100bar.ini   record = FILE.md
+ *   [parameters]   d_b = 0.4 mm .. 2.5 mm
+ *   [runs]         r192 = p_set=192bar V1=2L
+ *   [targets]      settle = r192.t_settle_ms ~ 200 +- 40      (value)
+ *                  override = r100.override_bar in 4 .. 9     (range)
+ *                  v1_slower = r192v2.t_settle_ms > r192.t_settle_ms (trend)
+ *
+ * Each parameter is mapped onto its bounds by a tanh transform, so the
+ * simplex never leaves them. */
+#ifndef PRV_CALIBRATE_H
+#define PRV_CALIBRATE_H
+
+#include <stdio.h>
+
+#include "io/case.h"
+
+#define CAL_MAX_PARAMS 8
+#define CAL_MAX_RUNS 16
+#define CAL_MAX_TARGETS 32
+
+enum cal_target_kind { CAL_VALUE, CAL_RANGE, CAL_GREATER, CAL_LESS };
+
+/* One side of a target: a run's measure, or a number. */
+struct cal_operand {
+    int run;              /* index into runs, or -1 for a number */
+    char metric[48];
+    double number;
+};
+
+struct cal_target {
+    char name[64];
+    char text[192];       /* as written, for the record */
+    enum cal_target_kind kind;
+    struct cal_operand lhs, rhs;
+    double value, tol, lo, hi;
+};
+
+struct cal_param {
+    const struct param_def *def;
+    double lo, hi;        /* SI */
+    double start, best;   /* SI */
+};
+
+struct cal_run {
+    char name[32];
+    char overrides[256];
+    struct case_def *cd;
+};
+
+struct calibration {
+    char path[CASE_PATH_MAX];
+    char base_path[CASE_PATH_MAX];
+    char record_path[CASE_PATH_MAX];
+    int max_evals;        /* of the simplex stage */
+    int sobol_points;     /* of the global stage */
+    struct cal_param params[CAL_MAX_PARAMS];
+    int n_params;
+    struct cal_run runs[CAL_MAX_RUNS];
+    int n_runs;
+    struct cal_target targets[CAL_MAX_TARGETS];
+    int n_targets;
+};
+
+/* The measures of one run that targets can name. */
+struct cal_measures {
+    int ok;               /* 0 when the run failed */
+    double t_settle_ms, overshoot_bar, overshoot_pct, t_peak_ms, period_ms;
+    double amplitude_ratio, zeta, p_settled_bar, override_bar, main_opening_bar;
+    double ripple_late_bar; /* largest |p1 − p_settled| from 200 ms on */
+};
+
+/* Reads FILE and loads every run's case. Returns 0 or -1 with a message. */
+int cal_load(const char *path, struct calibration *cal, char *err, size_t errlen);
+void cal_free(struct calibration *cal);
+
+/* Runs every run with the parameters at values[] (SI), in parallel threads. */
+int cal_evaluate(const struct calibration *cal, const double values[],
+                 struct cal_measures out[], char *err, size_t errlen);
+
+/* Objective of measures (sum of squared scaled misfits); met[] per target. */
+double cal_objective(const struct calibration *cal, const struct cal_measures m[], int met[]);
+
+/* The minimisation, printing progress to log. Fills params[].best. */
+int cal_minimise(struct calibration *cal, FILE *log, double *objective,
+                 char *err, size_t errlen);
+
+/* Writes the record: objective, parameters, each target against the model. */
+int cal_write_record(const struct calibration *cal, double objective, int evals,
+                     char *err, size_t errlen);
+
+/* The value of a target's side for the record. */
+double cal_operand_value(const struct cal_operand *op, const struct cal_measures m[]);
+
+#endif
