@@ -3,15 +3,14 @@
 
 #include <ctype.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <gsl/gsl_multimin.h>
 #include <gsl/gsl_qrng.h>
 #include <ini.h>
 
+#include "analysis/parallel.h"
 #include "analysis/steady.h"
 #include "analysis/transient.h"
 #include "io/atomic.h"
@@ -48,16 +47,25 @@ static int read_param(struct cal_reader *r, const char *key, const char *value)
     char lo_text[96], hi_text[96], msg[256];
     const char *dots = strstr(value, "..");
     if (!dots || (size_t)(dots - value) >= sizeof lo_text)
-        return reader_fail(r, "parameters", key, "expected 'LOW UNIT .. HIGH UNIT'");
+        return reader_fail(r, "parameters", key, "expected 'LOW UNIT .. HIGH UNIT [@ START UNIT]'");
     memcpy(lo_text, value, (size_t)(dots - value));
     lo_text[dots - value] = '\0';
     snprintf(hi_text, sizeof hi_text, "%s", dots + 2);
     struct cal_param *cp = &cal->params[cal->n_params];
+    char *at = strchr(hi_text, '@');
+    cp->start = NAN;
+    if (at) {
+        *at = '\0';
+        if (units_parse(at + 1, d->kind, &cp->start, msg, sizeof msg) != 0)
+            return reader_fail(r, "parameters", key, msg);
+    }
     if (units_parse(lo_text, d->kind, &cp->lo, msg, sizeof msg) != 0 ||
         units_parse(hi_text, d->kind, &cp->hi, msg, sizeof msg) != 0)
         return reader_fail(r, "parameters", key, msg);
     if (!(cp->lo < cp->hi) || cp->lo < d->min || cp->hi > d->max)
         return reader_fail(r, "parameters", key, "bounds must rise and lie in the parameter's range");
+    if (!isnan(cp->start) && (cp->start < cp->lo || cp->start > cp->hi))
+        return reader_fail(r, "parameters", key, "the start value lies outside the bounds");
     cp->def = d;
     cal->n_params++;
     return 1;
@@ -223,7 +231,8 @@ int cal_load(const char *path, struct calibration *cal, char *err, size_t errlen
         return -1;
     for (int i = 0; i < cal->n_params; i++) {
         struct cal_param *p = &cal->params[i];
-        p->start = param_get(&cal->runs[0].cd->params, p->def);
+        if (isnan(p->start)) /* no start given: the valve file's value */
+            p->start = param_get(&cal->runs[0].cd->params, p->def);
         p->best = p->start;
     }
     return 0;
@@ -320,46 +329,28 @@ struct eval_job {
     const struct calibration *cal;
     const double *values;
     struct cal_measures *out;
-    pthread_mutex_t lock;
-    int next;
 };
 
-static void *eval_worker(void *arg)
+static void eval_one(size_t i, void *ctx)
 {
-    struct eval_job *job = arg;
+    struct eval_job *job = ctx;
     struct case_def *cd = malloc(sizeof *cd);
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int i = job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (i >= job->cal->n_runs || !cd)
-            break;
-        *cd = *job->cal->runs[i].cd;
-        for (int k = 0; k < job->cal->n_params; k++)
-            param_set(&cd->params, job->cal->params[k].def, job->values[k]);
-        measure_run(cd, &job->out[i]);
+    if (!cd) {
+        memset(&job->out[i], 0, sizeof job->out[i]);
+        return;
     }
+    *cd = *job->cal->runs[i].cd;
+    for (int k = 0; k < job->cal->n_params; k++)
+        param_set(&cd->params, job->cal->params[k].def, job->values[k]);
+    measure_run(cd, &job->out[i]);
     free(cd);
-    return NULL;
 }
 
-int cal_evaluate(const struct calibration *cal, const double values[],
-                 struct cal_measures out[], char *err, size_t errlen)
+void cal_evaluate(const struct calibration *cal, const double values[],
+                  struct cal_measures out[])
 {
-    struct eval_job job = {cal, values, out, PTHREAD_MUTEX_INITIALIZER, 0};
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    int n_threads = cores < 1 ? 1 : (cores > cal->n_runs ? cal->n_runs : (int)cores);
-    pthread_t threads[CAL_MAX_RUNS];
-    int started = 0;
-    for (int i = 0; i < n_threads; i++)
-        if (pthread_create(&threads[i], NULL, eval_worker, &job) == 0)
-            started++;
-    if (started == 0)
-        eval_worker(&job);
-    for (int i = 0; i < started; i++)
-        pthread_join(threads[i], NULL);
-    (void)err, (void)errlen;
-    return 0;
+    struct eval_job job = {cal, values, out};
+    parallel_for((size_t)cal->n_runs, eval_one, &job);
 }
 
 /* ---- Objective -------------------------------------------------------------- */
@@ -436,8 +427,7 @@ static double objective_fn(const gsl_vector *u, void *params)
     for (int k = 0; k < cal->n_params; k++)
         values[k] = to_value(&cal->params[k], gsl_vector_get(u, (size_t)k));
     struct cal_measures m[CAL_MAX_RUNS];
-    char err[256];
-    cal_evaluate(cal, values, m, err, sizeof err);
+    cal_evaluate(cal, values, m);
     double f = cal_objective(cal, m, NULL);
     mc->evals++;
     if (f < mc->best_f) {
@@ -582,7 +572,7 @@ int cal_write_record(const struct calibration *cal, double objective, int evals,
         values[k] = cal->params[k].best;
     struct cal_measures m[CAL_MAX_RUNS];
     int met[CAL_MAX_TARGETS];
-    cal_evaluate(cal, values, m, err, errlen);
+    cal_evaluate(cal, values, m);
     double f = cal_objective(cal, m, met);
     char path[CASE_PATH_MAX];
     beside(cal->path, cal->record_path, path, sizeof path);

@@ -6,7 +6,7 @@
  * runs' measures:
  *
  *   [calibration]  base = transient-100bar.ini   record = FILE.md
- *   [parameters]   d_b = 0.4 mm .. 2.5 mm
+ *   [parameters]   d_b = 0.4 mm .. 2.5 mm @ 2 mm   (bounds, start)
  *   [runs]         r192 = p_set=192bar V1=2L
  *   [targets]      settle = r192.t_settle_ms ~ 200 +- 40      (value)
  *                  override = r100.override_bar in 4 .. 9     (range)
@@ -80,9 +80,10 @@ struct cal_measures {
 int cal_load(const char *path, struct calibration *cal, char *err, size_t errlen);
 void cal_free(struct calibration *cal);
 
-/* Runs every run with the parameters at values[] (SI), in parallel threads. */
-int cal_evaluate(const struct calibration *cal, const double values[],
-                 struct cal_measures out[], char *err, size_t errlen);
+/* Runs every run with the parameters at values[] (SI), in parallel threads.
+ * A run that fails has out[i].ok = 0. */
+void cal_evaluate(const struct calibration *cal, const double values[],
+                  struct cal_measures out[]);
 
 /* Objective of measures (sum of squared scaled misfits); met[] per target. */
 double cal_objective(const struct calibration *cal, const struct cal_measures m[], int met[]);
