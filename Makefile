@@ -36,7 +36,18 @@ TEST_SRC := $(sort $(wildcard tests/test_*.c))
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 DEPS_STAMP := $(BUILD)/.deps-ok
 
-.PHONY: all deps check test asan bench clean
+CASES := $(sort $(wildcard cases/*.ini))
+CASE_NAMES := $(patsubst cases/%.ini,%,$(CASES))
+N_CASES := $(words $(CASE_NAMES))
+REPORT_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/report/%)
+CHECK_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/check/%)
+
+# Figure CSVs are compared column by column with tolerances derived from the
+# solver's (README, "Figure regression"): 1000 x atol_p for pressures, ...
+FIG_TOLERANCES := --rms 1 --rtol 1e-4 --atol '[bar]=1e-3' --atol '[mm]=1e-4' \
+  --atol '[L/min]=1e-3' --atol '[m/s]=1e-4' --atol '[ms]=1e-6' --atol '[%]=1e-3'
+
+.PHONY: all deps check test asan bench clean report figures-check browser-check
 all: $(BIN)/prv
 
 # ---- Debian packages --------------------------------------------------------
@@ -80,11 +91,59 @@ $(BUILD)/tests/%: $(BUILD)/obj/tests/%.o $(BUILD)/libprv.a
 
 -include $(LIB_OBJ:.o=.d) $(TEST_SRC:%.c=$(BUILD)/obj/%.d) $(BUILD)/obj/src/cli/main.d
 
+# ---- Cases, figures and the report -----------------------------------------
+# Each case depends on its file, the valve file it names, and bin/prv.
+$(BUILD)/cases.mk: $(CASES)
+	@mkdir -p $(@D)
+	@for c in $(CASES); do \
+	  n=$$(basename $$c .ini); \
+	  v=$$(sed -n 's/^valve *= *\([^ ;]*\).*/\1/p' $$c | head -n 1); \
+	  echo "$(BUILD)/stamps/report/$$n $(BUILD)/stamps/check/$$n: cases/$$v"; \
+	done > $@
+ifneq ($(filter report check figures-check,$(MAKECMDGOALS)),)
+-include $(BUILD)/cases.mk
+endif
+
+# run_case OUT-DIR FIGURE-DIR: one progress line per case, with its time.
+define run_case
+	@mkdir -p $(@D)
+	@start=$$(date +%s.%N); \
+	$(BIN)/prv run $< -o $(1) --figures $(2) || exit $$?; \
+	i=$$(printf '%s\n' $(CASE_NAMES) | grep -nx '$*' | cut -d: -f1); \
+	awk -v s=$$start -v e=$$(date +%s.%N) -v i=$$i -v n=$(N_CASES) -v c='$*' \
+	  'BEGIN { printf "[%d/%d] %s %.2f s\n", i, n, c, e - s }'
+	@touch $@
+endef
+
+$(BUILD)/stamps/report/%: cases/%.ini $(BIN)/prv
+	$(call run_case,$(BUILD)/out,figures)
+
+$(BUILD)/stamps/check/%: cases/%.ini $(BIN)/prv
+	$(call run_case,$(BUILD)/check/out,$(BUILD)/figures)
+
+REPORT_EPOCH = $(or $(SOURCE_DATE_EPOCH),$(shell git log -1 --format=%ct 2>/dev/null),0)
+
+report: report/build/report.html
+
+report/build/report.html: report/report.md $(REPORT_STAMPS) $(BIN)/prv
+	@mkdir -p $(@D)
+	SOURCE_DATE_EPOCH=$(REPORT_EPOCH) $(BIN)/prv report $< --data $(BUILD)/out \
+	  --figures figures --cases cases -o $@
+	@echo "report: $@"
+
+# Every figure rendered again into build/figures and compared with figures/.
+figures-check: $(CHECK_STAMPS)
+	@$(BIN)/prv figdiff figures $(BUILD)/figures --diff-dir $(BUILD)/figdiff $(FIG_TOLERANCES) \
+	  && echo "figures: every figure matches figures/" \
+	  || { echo "figures differ from figures/: open build/figdiff/index.html."; \
+	       echo "If the change is intended, run 'make report', review 'git diff --stat figures/', and commit figures/."; \
+	       exit 1; }
+
 # ---- Tests ------------------------------------------------------------------
 test: $(TEST_BIN) $(BIN)/prv
 	@bash tests/run.sh $(BUILD)/tests $(BIN)/prv
 
-check: test
+check: test figures-check
 
 asan:
 	$(MAKE) --no-print-directory BUILD=build/asan BIN=build/asan/bin \
@@ -99,4 +158,4 @@ $(BUILD)/tests/bench_%: $(BUILD)/obj/tests/bench_%.o $(BUILD)/libprv.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
 
 clean:
-	rm -rf $(BUILD) $(BIN) out report/build
+	rm -rf $(BUILD) $(BIN) out report/build   # figures/ holds the references: kept

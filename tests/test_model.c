@@ -45,10 +45,11 @@ static void test_param_table(struct tally *t)
         CHECK(t, param_find(tab[i].name) == &tab[i], "name %s is not unique", tab[i].name);
         CHECK(t, tab[i].desc && tab[i].desc[0] && tab[i].source, "%s undocumented", tab[i].name);
         int dimensional = tab[i].kind != UK_NONE && tab[i].kind != UK_CHOICE &&
-                          tab[i].kind != UK_TABLE;
+                          tab[i].kind != UK_TABLE && tab[i].kind != UK_PRESSURE_LIST;
         CHECK(t, !dimensional || units_factor(tab[i].kind, tab[i].unit) > 0,
               "%s: display unit %s is not of its kind", tab[i].name, tab[i].unit);
-        if (tab[i].kind != UK_TABLE && tab[i].name[0] != 'x' && tab[i].name[0] != 'p')
+        if (tab[i].kind != UK_TABLE && tab[i].kind != UK_PRESSURE_LIST &&
+            tab[i].name[0] != 'x' && tab[i].name[0] != 'p')
             CHECK(t, tab[i].def >= tab[i].min && tab[i].def <= tab[i].max,
                   "%s: default outside its range", tab[i].name);
     }

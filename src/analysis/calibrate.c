@@ -40,7 +40,7 @@ static int read_param(struct cal_reader *r, const char *key, const char *value)
 {
     struct calibration *cal = r->cal;
     const struct param_def *d = param_find(key);
-    if (!d || d->kind == UK_CHOICE || d->kind == UK_TABLE)
+    if (!d || d->kind == UK_CHOICE || d->kind == UK_TABLE || d->kind == UK_PRESSURE_LIST)
         return reader_fail(r, "parameters", key, "not a numeric parameter");
     if (cal->n_params == CAL_MAX_PARAMS)
         return reader_fail(r, "parameters", key, "too many parameters");

@@ -121,6 +121,7 @@ void metrics_compute(const struct trace *tr, enum trace_col settle_col,
     m->y_initial = tr->col[TR_Y][0];
     m->y_settled = tail_mean(tr, TR_Y, t_tail);
     m->x_settled = tail_mean(tr, TR_X, t_tail);
+    m->settle_col = settle_col;
     double s0 = tr->col[settle_col][0], s_end = tail_mean(tr, settle_col, t_tail);
     double half_band = 0.02 * fabs(s_end - s0);
     m->band_lo = s_end - half_band;

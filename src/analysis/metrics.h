@@ -25,6 +25,7 @@ struct metrics {
     double y_initial, y_settled; /* m */
     double x_settled;     /* m */
     double band_lo, band_hi; /* m, the ±2 % band of the settling opening */
+    enum trace_col settle_col; /* that opening: TR_Y, or TR_X when direct-acting */
     double p_crack_pilot; /* Pa, p1 when x first leaves its seat; NAN if never */
     double p_crack_main;  /* Pa, p1 when y first leaves its seat; NAN if never */
 };

@@ -11,7 +11,7 @@ static void format_default(const struct param_def *d, char *out, size_t outlen)
         param_choice_word(d, (int)d->def, out, outlen);
         return;
     }
-    if (d->kind == UK_TABLE) {
+    if (d->kind == UK_TABLE || d->kind == UK_PRESSURE_LIST) {
         snprintf(out, outlen, "-");
         return;
     }
@@ -27,6 +27,10 @@ static void format_range(const struct param_def *d, char *out, size_t outlen)
     }
     if (d->kind == UK_TABLE) {
         snprintf(out, outlen, "TIME FLOW; ...");
+        return;
+    }
+    if (d->kind == UK_PRESSURE_LIST) {
+        snprintf(out, outlen, "P, P, ... (up to %d)", DATASHEET_MAX_SETTINGS);
         return;
     }
     snprintf(out, outlen, "%s%.4g .. %.4g", d->min_open ? "(" : "[",

@@ -3,15 +3,18 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/study.h"
 #include "analysis/transient.h"
 #include "cli/commands.h"
 #include "io/results.h"
+#include "render/case_figures.h"
 
 #define MAX_SETS 64
 
 struct run_args {
     const char *case_path;
     const char *out_dir;
+    const char *fig_dir;   /* NULL: no figures */
     const char *sets[MAX_SETS];
     int n_sets;
 };
@@ -24,6 +27,8 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
         const char *a = argv[i];
         if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && i + 1 < argc) {
             ra->out_dir = argv[++i];
+        } else if (!strcmp(a, "--figures") && i + 1 < argc) {
+            ra->fig_dir = argv[++i];
         } else if (!strcmp(a, "--set") && i + 1 < argc) {
             if (ra->n_sets == MAX_SETS) {
                 fprintf(stderr, "prv run: more than %d --set options\n", MAX_SETS);
@@ -34,17 +39,56 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
             ra->sets[ra->n_sets++] = a + 6;
         } else if (a[0] == '-' || ra->case_path) {
             fprintf(stderr, "prv run: unexpected argument '%s'\n"
-                    "usage: prv run CASE [-o DIR] [--set KEY=VALUE]...\n", a);
+                    "usage: prv run CASE [-o DIR] [--figures DIR] [--set KEY=VALUE]...\n", a);
             return -1;
         } else {
             ra->case_path = a;
         }
     }
     if (!ra->case_path) {
-        fprintf(stderr, "usage: prv run CASE [-o DIR] [--set KEY=VALUE]...\n");
+        fprintf(stderr, "usage: prv run CASE [-o DIR] [--figures DIR] [--set KEY=VALUE]...\n");
         return -1;
     }
     return 0;
+}
+
+static int run_transient(const struct run_args *ra, const struct case_def *cd, char *err,
+                         size_t errlen)
+{
+    struct transient tr;
+    int rc = (int)transient_run(cd, &tr, err, errlen);
+    if (rc == 0 && results_save(ra->out_dir, cd, &tr, err, errlen) != 0)
+        rc = 1;
+    if (rc == 0 && ra->fig_dir && casefig_transient(ra->fig_dir, cd, &tr, err, errlen) != 0)
+        rc = 1;
+    transient_free(&tr);
+    return rc;
+}
+
+static int run_static(const struct run_args *ra, const struct case_def *cd, char *err,
+                      size_t errlen)
+{
+    struct study_static st;
+    int rc = (int)study_static_run(cd, &st, err, errlen);
+    if (rc == 0 && results_save_static(ra->out_dir, cd, &st, err, errlen) != 0)
+        rc = 1;
+    if (rc == 0 && ra->fig_dir && casefig_static(ra->fig_dir, cd, &st, err, errlen) != 0)
+        rc = 1;
+    study_static_free(&st);
+    return rc;
+}
+
+static int run_sweep(const struct run_args *ra, const struct case_def *cd, char *err,
+                     size_t errlen)
+{
+    struct study_sweep sw;
+    int rc = (int)study_sweep_run(cd, &sw, err, errlen);
+    if (rc == 0 && results_save_sweep(ra->out_dir, cd, &sw, err, errlen) != 0)
+        rc = 1;
+    if (rc == 0 && ra->fig_dir && casefig_sweep(ra->fig_dir, cd, &sw, err, errlen) != 0)
+        rc = 1;
+    study_sweep_free(&sw);
+    return rc;
 }
 
 int cmd_run(int argc, char **argv)
@@ -56,21 +100,17 @@ int cmd_run(int argc, char **argv)
     struct case_def *cd = malloc(sizeof *cd);
     if (!cd)
         return fprintf(stderr, "prv: out of memory\n"), 2;
-    if (case_load(ra.case_path, ra.sets, ra.n_sets, cd, err, sizeof err) != 0) {
-        fprintf(stderr, "prv: %s\n", err);
-        free(cd);
-        return 1;
+    int rc = 1;
+    if (case_load(ra.case_path, ra.sets, ra.n_sets, cd, err, sizeof err) == 0) {
+        if (cd->run == RUN_STATIC)
+            rc = run_static(&ra, cd, err, sizeof err);
+        else if (cd->sweep.def)
+            rc = run_sweep(&ra, cd, err, sizeof err);
+        else
+            rc = run_transient(&ra, cd, err, sizeof err);
     }
-    struct transient tr;
-    enum transient_status st = transient_run(cd, &tr, err, sizeof err);
-    int rc = (int)st;
-    if (st != TRANSIENT_OK) {
+    if (rc != 0)
         fprintf(stderr, "prv: %s\n", err);
-    } else if (results_save(ra.out_dir, cd, &tr, err, sizeof err) != 0) {
-        fprintf(stderr, "prv: %s\n", err);
-        rc = 1;
-    }
-    transient_free(&tr);
     free(cd);
     return rc;
 }

@@ -5,15 +5,18 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli/commands.h"
+#include "render/figdiff.h"
 
 static const char usage[] =
     "prv — dynamics of a compound (pilot-operated) pressure relief valve\n"
     "\n"
     "usage:\n"
-    "  prv run CASE [-o DIR] [--set KEY=VALUE]...   run a case; writes DIR/NAME.csv\n"
-    "                                               and DIR/NAME.metrics.json\n"
+    "  prv run CASE [-o DIR] [--figures DIR] [--set KEY=VALUE]...\n"
+    "                                               run a case; writes DIR/NAME.csv,\n"
+    "                                               DIR/NAME.metrics.json, and figures\n"
     "  prv params                                   the parameter table\n"
     "  prv calibrate FILE                           fit parameters to stated targets\n"
+    "  prv figdiff REF NEW [--diff-dir DIR] ...     compare figures (PNG, CSV, folders)\n"
     "  prv --help | --version\n"
     "\n"
     "exit codes: 0 ok, 1 bad input, 2 solver failure\n";
@@ -41,6 +44,8 @@ int main(int argc, char **argv)
         return cmd_params(argc - 1, argv + 1);
     if (!strcmp(cmd, "calibrate"))
         return cmd_calibrate(argc - 1, argv + 1);
+    if (!strcmp(cmd, "figdiff"))
+        return figdiff_main(argc - 1, argv + 1);
     fprintf(stderr, "prv: unknown command '%s'\n\n%s", cmd, usage);
     return 1;
 }

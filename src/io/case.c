@@ -154,6 +154,31 @@ static int parse_table(struct input_params *in, const char *value, char *msg, si
     return 0;
 }
 
+/* "50 bar, 100 bar, 150 bar" */
+static int parse_pressure_list(const struct param_def *d, struct datasheet_params *ds,
+                               const char *value, char *msg, size_t msglen)
+{
+    char buf[256];
+    copy_str(buf, sizeof buf, value);
+    ds->n_settings = 0;
+    char *save = NULL;
+    for (char *item = strtok_r(buf, ",", &save); item; item = strtok_r(NULL, ",", &save)) {
+        if (ds->n_settings == DATASHEET_MAX_SETTINGS) {
+            snprintf(msg, msglen, "more than %d settings", DATASHEET_MAX_SETTINGS);
+            return -1;
+        }
+        double *p = &ds->settings[ds->n_settings];
+        if (units_parse(item, UK_PRESSURE, p, msg, msglen) != 0)
+            return -1;
+        if (!(*p > 0.0) || *p > d->max) {
+            snprintf(msg, msglen, "'%s' is out of range: expected a pressure > 0 bar", item);
+            return -1;
+        }
+        ds->n_settings++;
+    }
+    return 0;
+}
+
 static int in_range(const struct param_def *d, double si)
 {
     if (d->min_open ? !(si > d->min) : !(si >= d->min))
@@ -167,6 +192,8 @@ static int parse_value(struct case_def *cd, const struct param_def *d, const cha
     double si;
     if (d->kind == UK_TABLE)
         return parse_table(&cd->params.input, value, msg, msglen);
+    if (d->kind == UK_PRESSURE_LIST)
+        return parse_pressure_list(d, &cd->params.datasheet, value, msg, msglen);
     if (d->kind == UK_CHOICE) {
         if (parse_choice(d, value, &si, msg, msglen) != 0)
             return -1;
@@ -182,6 +209,58 @@ static int parse_value(struct case_def *cd, const struct param_def *d, const cha
     }
     param_set(&cd->params, d, si);
     return 0;
+}
+
+/* "0.04 mm, 0.05 mm, 0.06 mm": each value checked like a single one. */
+static int parse_sweep(struct case_def *cd, const struct param_def *d, const char *value,
+                       char *msg, size_t msglen)
+{
+    if (cd->sweep.def) {
+        snprintf(msg, msglen, "a case sweeps one key; '%s' is swept already", cd->sweep.def->name);
+        return -1;
+    }
+    if (d->kind == UK_CHOICE || d->kind == UK_TABLE) {
+        snprintf(msg, msglen, "only a numeric key can be swept");
+        return -1;
+    }
+    char buf[256];
+    copy_str(buf, sizeof buf, value);
+    struct case_sweep *sw = &cd->sweep;
+    char *save = NULL;
+    for (char *item = strtok_r(buf, ",", &save); item; item = strtok_r(NULL, ",", &save)) {
+        while (isspace((unsigned char)*item))
+            item++;
+        if (sw->n == CASE_SWEEP_MAX) {
+            snprintf(msg, msglen, "more than %d sweep values", CASE_SWEEP_MAX);
+            return -1;
+        }
+        if (parse_value(cd, d, item, msg, msglen) != 0)
+            return -1;
+        sw->values[sw->n] = param_get(&cd->params, d);
+        copy_str(sw->labels[sw->n], sizeof sw->labels[0], item);
+        size_t n = strlen(sw->labels[sw->n]);
+        while (n && isspace((unsigned char)sw->labels[sw->n][n - 1]))
+            sw->labels[sw->n][--n] = '\0';
+        sw->n++;
+    }
+    if (sw->n < 2) {
+        snprintf(msg, msglen, "a sweep needs at least two values");
+        return -1;
+    }
+    sw->def = d;
+    param_set(&cd->params, d, sw->values[0]);
+    return 0;
+}
+
+void case_member_name(const struct case_def *cd, int i, char *out, size_t outlen)
+{
+    char label[32];
+    size_t k = 0;
+    for (const char *p = cd->sweep.labels[i]; *p && k + 1 < sizeof label; p++)
+        if (!isspace((unsigned char)*p))
+            label[k++] = *p;
+    label[k] = '\0';
+    snprintf(out, outlen, "%s-%s-%s", cd->name, cd->sweep.def->name, label);
 }
 
 /* ---- Applying a file ------------------------------------------------------- */
@@ -210,6 +289,7 @@ static int is_setting_key(const struct param_def *d)
 /* State of one file being applied: which keys it set, and where. */
 struct apply_state {
     const char *file;
+    int allow_sweep;
     int seen_line[128];
     const struct param_def *setting_key;
     int setting_line;
@@ -238,7 +318,10 @@ static int apply_one(struct case_def *cd, struct apply_state *as, const char *se
                  "give one of x0, p_crack, p_set", as->setting_key->name, as->setting_line);
         return entry_error(err, errlen, as->file, line, section, key, msg);
     }
-    if (parse_value(cd, d, value, msg, sizeof msg) != 0)
+    int is_list = as->allow_sweep && strchr(value, ',') && d->kind != UK_TABLE &&
+                  d->kind != UK_PRESSURE_LIST;
+    if ((is_list ? parse_sweep(cd, d, value, msg, sizeof msg)
+                 : parse_value(cd, d, value, msg, sizeof msg)) != 0)
         return entry_error(err, errlen, as->file, line, section, key, msg);
     as->seen_line[i] = line > 0 ? line : -1;
     cd->origin[i] = (struct param_origin){as->file, line};
@@ -272,9 +355,10 @@ static int read_calibrated(struct case_def *cd, const struct ini_entry *e, const
     return 0;
 }
 
-static int apply_doc(struct case_def *cd, const struct ini_doc *doc, char *err, size_t errlen)
+static int apply_doc(struct case_def *cd, const struct ini_doc *doc, int is_case,
+                     char *err, size_t errlen)
 {
-    struct apply_state as = {.file = doc->path};
+    struct apply_state as = {.file = doc->path, .allow_sweep = is_case};
     for (size_t k = 0; k < doc->n; k++) {
         const struct ini_entry *e = &doc->entries[k];
         if (strcmp(e->section, "case") == 0)
@@ -328,10 +412,13 @@ static int read_case_section(struct case_def *cd, const struct ini_doc *doc,
             dir_of(doc->path, dir, sizeof dir);
             snprintf(cd->valve_path, sizeof cd->valve_path, "%s%s", dir, e->value);
         } else if (which == 1) {
-            if (strcmp(e->value, "transient") != 0)
+            if (!strcmp(e->value, "transient"))
+                cd->run = RUN_TRANSIENT;
+            else if (!strcmp(e->value, "static"))
+                cd->run = RUN_STATIC;
+            else
                 return entry_error(err, errlen, doc->path, e->line, "case", "run",
-                                   "expected 'transient'");
-            copy_str(cd->run, sizeof cd->run, e->value);
+                                   "expected 'transient' or 'static'");
         } else {
             copy_str(cd->title, sizeof cd->title, e->value);
         }
@@ -341,8 +428,6 @@ static int read_case_section(struct case_def *cd, const struct ini_doc *doc,
                  "e.g. 'valve = valves/paper.ini'", doc->path);
         return -1;
     }
-    if (!line_of[1])
-        copy_str(cd->run, sizeof cd->run, "transient");
     return 0;
 }
 
@@ -433,7 +518,7 @@ static int load_valve_doc(struct case_def *cd, char *err, size_t errlen)
             rc = entry_error(err, errlen, cd->valve_path, valve_doc->entries[k].line, "case",
                              valve_doc->entries[k].key, "a valve file has no [case] section");
     if (rc == 0)
-        rc = apply_doc(cd, valve_doc, err, errlen);
+        rc = apply_doc(cd, valve_doc, 0, err, errlen);
     free(valve_doc);
     return rc;
 }
@@ -467,7 +552,7 @@ int case_load(const char *path, const char *const *sets, int n_sets,
         }
     }
     if (rc == 0)
-        rc = apply_doc(cd, case_doc, err, errlen);
+        rc = apply_doc(cd, case_doc, 1, err, errlen);
     free(case_doc);
     if (rc == 0)
         rc = apply_sets(cd, sets, n_sets, err, errlen);

@@ -5,7 +5,10 @@
  * has a [case] section naming its valve file and what to run, and may
  * override any parameter in the same sections, and set [input] and [solver].
  * --set KEY=VALUE overrides come last. [valve] calibrated = NAME NAME ...
- * lists the values that `prv calibrate` fitted (model.md: A values). Every value is checked against the one
+ * lists the values that `prv calibrate` fitted (model.md: A values). In a
+ * case file one numeric key may list several values, which makes the case a
+ * sweep over them; the parameter then holds the first. Every value is
+ * checked against the one
  * parameter table (model/params.h); an error names the file, the line and the
  * key, and says what was expected. */
 #ifndef PRV_CASE_H
@@ -16,6 +19,17 @@
 #include "model/params.h"
 
 #define CASE_PATH_MAX 1024
+#define CASE_SWEEP_MAX 16
+
+enum case_run { RUN_TRANSIENT, RUN_STATIC };
+
+/* A key of a case file given a list of values: "h = 0.04 mm, 0.05 mm". */
+struct case_sweep {
+    const struct param_def *def; /* NULL: no sweep */
+    int n;
+    double values[CASE_SWEEP_MAX];  /* SI */
+    char labels[CASE_SWEEP_MAX][32]; /* as written, e.g. "0.04 mm" */
+};
 
 struct param_origin {
     const char *file; /* points into struct case_def; "--set" for overrides */
@@ -26,11 +40,12 @@ struct case_def {
     char path[CASE_PATH_MAX];       /* the case file as given */
     char name[256];                 /* its base name without .ini */
     char valve_path[CASE_PATH_MAX]; /* the valve file, resolved */
-    char run[32];                   /* what to run: "transient" */
+    enum case_run run;              /* what to run */
     char title[256];
     struct case_params params;
     struct param_origin origin[128]; /* by index in the parameter table */
     unsigned char calibrated[128];   /* 1 where [valve] calibrated lists it */
+    struct case_sweep sweep;
 };
 
 /* Loads PATH (a case file) with its valve file and the overrides in sets
@@ -38,6 +53,9 @@ struct case_def {
  * what was wrong" in err. */
 int case_load(const char *path, const char *const *sets, int n_sets,
               struct case_def *cd, char *err, size_t errlen);
+
+/* The name of sweep member i: "clearance-100bar-h-0.04mm". */
+void case_member_name(const struct case_def *cd, int i, char *out, size_t outlen);
 
 /* Loads a valve file on its own (no [case] section). */
 int case_load_valve(const char *path, struct case_def *cd, char *err, size_t errlen);

@@ -68,38 +68,164 @@ void results_write_json(FILE *fp, const struct case_def *cd, const struct transi
     fprintf(fp, "}\n");
 }
 
-int results_save(const char *dir, const struct case_def *cd, const struct transient *tr,
-                 char *err, size_t errlen)
+/* Writes every file of a set whole before renaming any into place. */
+struct out_file {
+    const char *suffix;                          /* after DIR/NAME */
+    void (*write)(FILE *fp, const void *ctx);
+};
+
+static int save_set(const char *dir, const char *name, const struct out_file *files, int n,
+                    const void *ctx, char *err, size_t errlen)
 {
-    char csv_path[2048], json_path[2048];
-    snprintf(csv_path, sizeof csv_path, "%s/%s.csv", dir, cd->name);
-    snprintf(json_path, sizeof json_path, "%s/%s.metrics.json", dir, cd->name);
+    struct atomic_file af[4];
     if (atomic_mkdirs(dir) != 0) {
         snprintf(err, errlen, "%s: cannot create: %s", dir, strerror(errno));
         return -1;
     }
-    struct atomic_file csv, json;
-    if (atomic_open(&csv, csv_path) != 0) {
-        snprintf(err, errlen, "%s: %s", csv_path, strerror(errno));
-        return -1;
+    for (int i = 0; i < n; i++) {
+        char path[2048];
+        snprintf(path, sizeof path, "%s/%s%s", dir, name, files[i].suffix);
+        if (atomic_open(&af[i], path) != 0) {
+            snprintf(err, errlen, "%s: %s", path, strerror(errno));
+            while (i-- > 0)
+                atomic_abort(&af[i]);
+            return -1;
+        }
+        files[i].write(af[i].fp, ctx);
     }
-    if (atomic_open(&json, json_path) != 0) {
-        snprintf(err, errlen, "%s: %s", json_path, strerror(errno));
-        atomic_abort(&csv);
-        return -1;
+    int failed = 0;
+    for (int i = 0; i < n; i++)
+        failed |= ferror(af[i].fp) != 0;
+    for (int i = 0; i < n; i++) {
+        if (failed)
+            atomic_abort(&af[i]);
+        else if (atomic_commit(&af[i]) != 0)
+            failed = 1;
     }
-    results_write_csv(csv.fp, &tr->sim.trace);
-    results_write_json(json.fp, cd, tr);
-    /* Both are complete before either is renamed into place. */
-    if (ferror(csv.fp) || ferror(json.fp)) {
-        atomic_abort(&csv);
-        atomic_abort(&json);
-        snprintf(err, errlen, "%s: write failed", dir);
-        return -1;
+    if (failed)
+        snprintf(err, errlen, "%s: cannot write the results of %s", dir, name);
+    return failed ? -1 : 0;
+}
+
+struct transient_ctx {
+    const struct case_def *cd;
+    const struct transient *tr;
+};
+
+static void write_transient_csv(FILE *fp, const void *ctx)
+{
+    const struct transient_ctx *tc = ctx;
+    results_write_csv(fp, &tc->tr->sim.trace);
+}
+
+static void write_transient_json(FILE *fp, const void *ctx)
+{
+    const struct transient_ctx *tc = ctx;
+    results_write_json(fp, tc->cd, tc->tr);
+}
+
+int results_save(const char *dir, const struct case_def *cd, const struct transient *tr,
+                 char *err, size_t errlen)
+{
+    static const struct out_file files[] = {
+        {".csv", write_transient_csv},
+        {".metrics.json", write_transient_json},
+    };
+    struct transient_ctx tc = {cd, tr};
+    return save_set(dir, cd->name, files, 2, &tc, err, errlen);
+}
+
+/* ---- Static cases ----------------------------------------------------------- */
+
+struct static_ctx {
+    const struct case_def *cd;
+    const struct study_static *st;
+};
+
+static void write_static_csv(FILE *fp, const void *ctx)
+{
+    const struct static_curve *c = &((const struct static_ctx *)ctx)->st->curve;
+    fprintf(fp, "Q [L/min],p1 [bar],p2 [bar],psc [bar],p3 [bar],y [mm],x [mm],"
+                "Q_pilot [L/min],Q_main [L/min]\n");
+    for (size_t i = 0; i < c->n; i++) {
+        const struct steady_point *pt = &c->pts[i];
+        fprintf(fp, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", pt->Q * 6e4, pt->p1 * 1e-5,
+                pt->p2 * 1e-5, pt->psc * 1e-5, pt->p3 * 1e-5, pt->y * 1e3, pt->x * 1e3,
+                pt->Q_pilot * 6e4, pt->Q_main * 6e4);
     }
-    if (atomic_commit(&csv) != 0 || atomic_commit(&json) != 0) {
-        snprintf(err, errlen, "%s: cannot write results: %s", dir, strerror(errno));
-        return -1;
+}
+
+static void write_static_json(FILE *fp, const void *ctx)
+{
+    const struct static_ctx *sc = ctx;
+    const struct static_curve *c = &sc->st->curve;
+    fprintf(fp, "{\n  \"case\": \"%s\",\n", sc->cd->name);
+    json_number(fp, "x0_mm", sc->st->vm.x0 * 1e3, 0);
+    json_number(fp, "p_crack_pilot_bar", c->p_crack_pilot * 1e-5, 0);
+    json_number(fp, "p_crack_main_bar", c->p_crack_main * 1e-5, 0);
+    json_number(fp, "Q_crack_main_lpm", c->Q_crack_main * 6e4, 0);
+    json_number(fp, "Q_rated_lpm", c->Q_rated * 6e4, 0);
+    json_number(fp, "p_rated_bar", c->p_rated * 1e-5, 0);
+    json_number(fp, "override_bar", c->p_override * 1e-5, 0);
+    json_number(fp, "ramp_deviation_bar", sc->st->ramp_deviation * 1e-5, 0);
+    json_solver(fp, &sc->st->ramp.sim.stats);
+    fprintf(fp, "}\n");
+}
+
+int results_save_static(const char *dir, const struct case_def *cd, const struct study_static *st,
+                        char *err, size_t errlen)
+{
+    static const struct out_file files[] = {
+        {".csv", write_static_csv},
+        {".metrics.json", write_static_json},
+    };
+    struct static_ctx sc = {cd, st};
+    return save_set(dir, cd->name, files, 2, &sc, err, errlen);
+}
+
+/* ---- Sweeps ----------------------------------------------------------------- */
+
+struct sweep_ctx {
+    const struct case_def *cd;
+    const struct study_sweep *sw;
+};
+
+static void csv_number(FILE *fp, double v)
+{
+    if (isfinite(v))
+        fprintf(fp, ",%.9g", v);
+    else
+        fputs(",", fp);
+}
+
+static void write_sweep_table(FILE *fp, const void *ctx)
+{
+    const struct sweep_ctx *sc = ctx;
+    const struct param_def *d = sc->cd->sweep.def;
+    fprintf(fp, "%s%s%s%s,Po [bar],P1 [bar],P1 [%%],T1 [ms],Td [ms],rd,zeta,Ts [ms]\n",
+            d->name, d->unit ? " [" : "", d->unit ? d->unit : "", d->unit ? "]" : "");
+    for (int i = 0; i < sc->sw->n; i++) {
+        const struct metrics *m = &sc->sw->runs[i].metrics;
+        fprintf(fp, "%.9g", param_display(d, sc->cd->sweep.values[i]));
+        csv_number(fp, m->p_increment * 1e-5);
+        csv_number(fp, m->overshoot * 1e-5);
+        csv_number(fp, m->overshoot_pct);
+        csv_number(fp, m->t_peak * 1e3);
+        csv_number(fp, m->period * 1e3);
+        csv_number(fp, m->amplitude_ratio);
+        csv_number(fp, m->zeta);
+        csv_number(fp, m->t_settle * 1e3);
+        fputc('\n', fp);
     }
-    return 0;
+}
+
+int results_save_sweep(const char *dir, const struct case_def *cd, const struct study_sweep *sw,
+                       char *err, size_t errlen)
+{
+    for (int i = 0; i < sw->n; i++)
+        if (results_save(dir, &sw->members[i], &sw->runs[i], err, errlen) != 0)
+            return -1;
+    static const struct out_file files[] = {{".metrics.csv", write_sweep_table}};
+    struct sweep_ctx sc = {cd, sw};
+    return save_set(dir, cd->name, files, 1, &sc, err, errlen);
 }

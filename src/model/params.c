@@ -16,6 +16,8 @@
 #define V(field) offsetof(struct case_params, valve.field)
 #define IN(field) offsetof(struct case_params, input.field)
 #define SO(field) offsetof(struct case_params, solver.field)
+#define ST(field) offsetof(struct case_params, statics.field)
+#define DS(field) offsetof(struct case_params, datasheet.field)
 
 static const struct param_def table[] = {
     /* [valve] */
@@ -62,6 +64,8 @@ static const struct param_def table[] = {
      "pilot cone half-angle", "A", V(theta)},
     {"pilot", "x_max", UK_LENGTH, "mm", 1.5e-3, 0, 0.05, 1, NULL,
      "pilot poppet stroke", "A", V(x_max)},
+    {"pilot", "x0_max", UK_LENGTH, "mm", 12e-3, 0, 0.1, 1, NULL,
+     "largest precompression the pilot spring allows (its range)", "A", V(x0_max)},
     /* [spool] */
     {"spool", "d_s", UK_LENGTH, "mm", 4e-3, 0, 0.1, 1, NULL,
      "damping spool diameter", "A", V(d_s)},
@@ -136,6 +140,21 @@ static const struct param_def table[] = {
      SO(jacobian)},
     {"solver", "max_steps", UK_NONE, NULL, 50000, 1, 1e8, 0, NULL,
      "CVODE steps allowed between two output times", "N", SO(max_steps)},
+    /* [static] */
+    {"static", "Q_max", UK_FLOW, "L/min", 1.54e-4, 0, 1.0, 1, NULL,
+     "rated flow: the static curve runs from zero to here", "S", ST(Q_max)},
+    {"static", "n_points", UK_NONE, NULL, 61, 2, 2000, 0, NULL,
+     "points of the static curve", "N", ST(n_points)},
+    {"static", "ramp_time", UK_TIME, "ms", 2.0, 0, 100, 1, NULL,
+     "duration of the slow flow ramp that cross-checks the static curve", "N",
+     ST(ramp_time)},
+    /* [datasheet] */
+    {"datasheet", "settings", UK_PRESSURE_LIST, "bar", 0, 0, 1e9, 0, NULL,
+     "pilot cracking pressures charted (default: five up to p_max)", "N", 0},
+    {"datasheet", "Q_rated", UK_FLOW, "L/min", 1e-3, 0, 1.0, 1, NULL,
+     "rated flow of the datasheet", "N", DS(Q_rated)},
+    {"datasheet", "p_max", UK_PRESSURE, "bar", 315e5, 0, 1e9, 1, NULL,
+     "maximum setting of the valve", "N", DS(p_max)},
 };
 #define N_PARAMS (sizeof table / sizeof table[0])
 
@@ -169,7 +188,7 @@ double param_get(const struct case_params *cp, const struct param_def *d)
 void param_set(struct case_params *cp, const struct param_def *d, double si)
 {
     char *base = (char *)cp + d->offset;
-    if (d->kind == UK_TABLE)
+    if (d->kind == UK_TABLE || d->kind == UK_PRESSURE_LIST)
         return;
     if (is_integer_kind(d))
         *(int *)(void *)base = (int)si;

@@ -29,6 +29,7 @@ struct valve_params {
     double V1, V2, Vsc, V3, Vdc;          /* chamber volumes */
     int setting;                          /* enum setting_kind: which one holds */
     double x0, p_crack, p_set;            /* the pilot setting */
+    double x0_max;                        /* the pilot spring's range */
 };
 
 struct input_params {
@@ -50,10 +51,27 @@ struct solver_params {
     double max_steps;     /* CVODE steps allowed between two output times */
 };
 
+struct static_params {
+    double Q_max;         /* rated flow: the curve runs from 0 to here */
+    double n_points;
+    double ramp_time;     /* the transient cross-check ramps down over this */
+};
+
+#define DATASHEET_MAX_SETTINGS 8
+
+struct datasheet_params {
+    int n_settings;       /* 0: five settings evenly up to p_max */
+    double settings[DATASHEET_MAX_SETTINGS]; /* pilot cracking pressures */
+    double Q_rated;
+    double p_max;         /* the valve's maximum setting */
+};
+
 struct case_params {
     struct valve_params valve;
     struct input_params input;
     struct solver_params solver;
+    struct static_params statics;
+    struct datasheet_params datasheet;
 };
 
 struct param_def {

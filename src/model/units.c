@@ -71,6 +71,7 @@ const char *units_kind_describe(enum unit_kind kind)
     case UK_FORCE: return "a force (N)";
     case UK_CHOICE: return "one of the listed words";
     case UK_TABLE: return "a table of 'TIME FLOW' pairs separated by ';'";
+    case UK_PRESSURE_LIST: return "pressures separated by ',' (e.g. 50 bar, 100 bar)";
     }
     return "a value";
 }

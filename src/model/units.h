@@ -24,7 +24,8 @@ enum unit_kind {
     UK_VELOCITY,   /* m/s */
     UK_FORCE,      /* N */
     UK_CHOICE,     /* one word out of a list; not a number */
-    UK_TABLE       /* a list of (time, flow) pairs */
+    UK_TABLE,      /* a list of (time, flow) pairs */
+    UK_PRESSURE_LIST /* pressures separated by commas */
 };
 
 /* What a kind is called in messages: "a pressure (bar, Pa, kPa, MPa, psi)". */

@@ -25,19 +25,28 @@ void figdiff_options_init(struct figdiff_options *opt)
     opt->atol_ctx = NULL;
 }
 
+/* 1 when column ends with the unit "[bar]" of entry name. */
+static int unit_matches(const char *entry, const char *column)
+{
+    size_t ne = strlen(entry), nc = strlen(column);
+    return entry[0] == '[' && nc >= ne && strcmp(column + nc - ne, entry) == 0;
+}
+
 double figdiff_atol_table(const char *column, void *ctx)
 {
     const struct figdiff_atol_entry *e = ctx;
-    double fallback = 0.0;
+    double fallback = 0.0, by_unit = NAN;
     if (!e)
         return 0.0;
     for (; e->column; e++) {
         if (strcmp(e->column, column) == 0)
             return e->atol;
+        if (unit_matches(e->column, column))
+            by_unit = e->atol;
         if (strcmp(e->column, "*") == 0)
             fallback = e->atol;
     }
-    return fallback;
+    return isnan(by_unit) ? fallback : by_unit;
 }
 
 /* ---- small helpers --------------------------------------------------------- */

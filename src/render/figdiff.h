@@ -41,7 +41,9 @@ struct figdiff_options {
 void figdiff_options_init(struct figdiff_options *opt);
 
 /* A ready-made atol_for: ctx points at an array of these ended by a NULL
- * column; a column not in the table gets the entry whose column is "*", or 0. */
+ * column; an entry named by a unit in brackets, "[bar]", holds for every
+ * column whose name ends in it; a column matched by neither gets the entry
+ * whose column is "*", or 0. */
 struct figdiff_atol_entry {
     const char *column;
     double atol;

@@ -324,6 +324,17 @@ static int record_row(struct sim_result *r, const struct valve_model *vm,
     return trace_append(&r->trace, row, is_event);
 }
 
+static void mark_absent_columns(const struct valve_model *vm, struct trace *tr)
+{
+    static const enum trace_col main_stage_only[] = {TR_P2, TR_PSC, TR_P3, TR_Y, TR_VY,
+                                                     TR_Q2, TR_Q3, TR_Q5, TR_QSC};
+    if (!vm->has_main)
+        for (size_t i = 0; i < sizeof main_stage_only / sizeof main_stage_only[0]; i++)
+            tr->absent[main_stage_only[i]] = 1;
+    if (!vm->has_spool)
+        tr->absent[TR_PDC] = tr->absent[TR_QDC] = 1;
+}
+
 /* ---- The integration loop ------------------------------------------------- */
 
 struct loop {
@@ -422,6 +433,7 @@ int sim_run(const struct valve_model *vm, const struct input_params *in,
     sim_settle_modes(vm, s0, &lp.ud.modes);
 
     sim_result_init(res);
+    mark_absent_columns(vm, &res->trace);
     int rc = cvode_setup(&lp.cv, &lp.ud, s0, sp, err, errlen);
     if (rc == 0 && record_row(res, vm, in, 0.0, s0, 0) != 0)
         rc = (snprintf(err, errlen, "out of memory"), -1);

@@ -19,6 +19,9 @@ struct trace {
     size_t n, cap;
     double *col[TR_NCOL];   /* col[c][i]: column c at row i, SI */
     unsigned char *is_event;/* 1 where the row is an event time */
+    /* 1 for a column the valve variant does not have (psc of a direct-acting
+     * valve, pdc without a damping spool): written as 0, not plotted. */
+    unsigned char absent[TR_NCOL];
 };
 
 void trace_init(struct trace *tr);

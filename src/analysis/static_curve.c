@@ -1,0 +1,101 @@
+/* static_curve.c — steady states along the flow, and the cracking points. */
+#include "analysis/static_curve.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+/* Net opening force on a main poppet held at its seat, at the steady state
+ * of flow Q: it crosses zero where the main stage cracks. */
+struct main_crack_problem {
+    const struct valve_model *vm;
+    int failed;
+};
+
+static double main_seat_force(double Q, void *params)
+{
+    struct main_crack_problem *mp = params;
+    const struct valve_model *vm = mp->vm;
+    struct steady_point pt;
+    char err[256];
+    if (steady_solve(vm, Q, &pt, err, sizeof err) != 0) {
+        mp->failed = 1;
+        return 0.0;
+    }
+    return pt.p1 * vm->A_m - pt.psc * vm->A_sc - vm->p.k_m * vm->p.y0;
+}
+
+static int find_main_crack(const struct valve_model *vm, double Q_rated, double *Q_crack)
+{
+    struct main_crack_problem mp = {vm, 0};
+    *Q_crack = NAN;
+    if (!vm->has_main || main_seat_force(Q_rated, &mp) <= 0.0 || mp.failed)
+        return mp.failed ? -1 : 0;
+    gsl_function f = {main_seat_force, &mp};
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!s)
+        return -1;
+    int status = gsl_root_fsolver_set(s, &f, 0.0, Q_rated);
+    for (int i = 0; status == GSL_SUCCESS && i < 200; i++) {
+        status = gsl_root_fsolver_iterate(s);
+        if (status == GSL_SUCCESS &&
+            gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
+                                   1e-12, 1e-10) == GSL_SUCCESS)
+            break;
+    }
+    *Q_crack = gsl_root_fsolver_root(s);
+    gsl_root_fsolver_free(s);
+    return (status == GSL_SUCCESS && !mp.failed) ? 0 : -1;
+}
+
+/* Flow of point i: a quarter of the points up to the main stage's cracking,
+ * where the curve is steep, the rest from there to the rated flow. */
+static double sample_flow(size_t i, size_t n, double Q_crack, double Q_rated)
+{
+    if (isnan(Q_crack) || n < 8)
+        return Q_rated * (double)i / (double)(n - 1);
+    size_t n_low = n / 4;
+    if (i <= n_low)
+        return Q_crack * (double)i / (double)n_low;
+    return Q_crack + (Q_rated - Q_crack) * (double)(i - n_low) / (double)(n - 1 - n_low);
+}
+
+int static_curve_compute(const struct valve_model *vm, double Q_rated, size_t n_points,
+                         struct static_curve *c, char *err, size_t errlen)
+{
+    memset(c, 0, sizeof *c);
+    if (n_points < 2)
+        n_points = 2;
+    c->p_crack_main = NAN;
+    if (find_main_crack(vm, Q_rated, &c->Q_crack_main) != 0)
+        return snprintf(err, errlen, "could not locate the main stage's cracking flow"), -1;
+    c->pts = calloc(n_points, sizeof *c->pts);
+    if (!c->pts)
+        return snprintf(err, errlen, "out of memory"), -1;
+    c->n = n_points;
+    for (size_t i = 0; i < n_points; i++)
+        if (steady_solve(vm, sample_flow(i, n_points, c->Q_crack_main, Q_rated), &c->pts[i], err,
+                         errlen) != 0)
+            return -1;
+    c->p_crack_pilot = c->pts[0].p1;
+    c->Q_rated = Q_rated;
+    c->p_rated = c->pts[n_points - 1].p1;
+    c->p_override = c->p_rated - c->p_crack_pilot;
+    if (!isnan(c->Q_crack_main)) {
+        struct steady_point pt;
+        if (steady_solve(vm, c->Q_crack_main, &pt, err, errlen) != 0)
+            return -1;
+        c->p_crack_main = pt.p1;
+    }
+    return 0;
+}
+
+void static_curve_free(struct static_curve *c)
+{
+    free(c->pts);
+    memset(c, 0, sizeof *c);
+}

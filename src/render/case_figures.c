@@ -1,0 +1,171 @@
+/* case_figures.c — from results to the figure files of a case. */
+#include "render/case_figures.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/atomic.h"
+#include "render/figures.h"
+
+/* PNG with its CSV, then SVG; the figure is freed. */
+static int emit(struct plot_figure *fig, const char *dir, const char *name, const char *kind,
+                char *err, size_t errlen)
+{
+    if (!fig)
+        return -1;
+    char png[2048], svg[2048];
+    snprintf(png, sizeof png, "%s/%s-%s.png", dir, name, kind);
+    snprintf(svg, sizeof svg, "%s/%s-%s.svg", dir, name, kind);
+    int rc = fig_write(fig, png, NULL, err, errlen);
+    if (rc == 0)
+        rc = plot_render(fig, svg, NULL, NULL, err, errlen);
+    plot_figure_free(fig);
+    return rc;
+}
+
+static int ensure_dir(const char *dir, char *err, size_t errlen)
+{
+    if (atomic_mkdirs(dir) == 0)
+        return 0;
+    snprintf(err, errlen, "%s: cannot create: %s", dir, strerror(errno));
+    return -1;
+}
+
+static const char *title_of(const struct case_def *cd)
+{
+    return cd->title[0] ? cd->title : cd->name;
+}
+
+int casefig_transient(const char *dir, const struct case_def *cd, const struct transient *tr,
+                      char *err, size_t errlen)
+{
+    const struct trace *t = &tr->sim.trace;
+    const char *title = title_of(cd);
+    if (ensure_dir(dir, err, errlen) != 0)
+        return -1;
+    int rc = emit(fig_time_history(t, FIG_PRESSURES, title, err, errlen), dir, cd->name,
+                  "pressures", err, errlen);
+    if (rc == 0)
+        rc = emit(fig_time_history(t, FIG_OPENINGS, title, err, errlen), dir, cd->name,
+                  "openings", err, errlen);
+    if (rc == 0)
+        rc = emit(fig_time_history(t, FIG_FLOWS, title, err, errlen), dir, cd->name, "flows",
+                  err, errlen);
+    if (rc == 0)
+        rc = emit(fig_main_vs_pilot(t, title, err, errlen), dir, cd->name, "main-vs-pilot",
+                  err, errlen);
+    if (rc == 0)
+        rc = emit(fig_pq_trajectory(t, title, err, errlen), dir, cd->name, "pq", err, errlen);
+    if (rc == 0)
+        rc = emit(fig_step_response(t, &tr->metrics, title, err, errlen), dir, cd->name, "step",
+                  err, errlen);
+    return rc;
+}
+
+int casefig_static(const char *dir, const struct case_def *cd, const struct study_static *st,
+                   char *err, size_t errlen)
+{
+    const struct static_curve *c = &st->curve;
+    const struct trace *ramp = &st->ramp.sim.trace;
+    double *q = malloc(c->n * sizeof *q), *p = malloc(c->n * sizeof *p);
+    double *rq = malloc(ramp->n * sizeof *rq);
+    if (!q || !p || !rq) {
+        free(q), free(p), free(rq);
+        return snprintf(err, errlen, "out of memory"), -1;
+    }
+    for (size_t i = 0; i < c->n; i++)
+        q[i] = c->pts[i].Q, p[i] = c->pts[i].p1;
+    /* The ramp from the end of the hold on: outflow against inlet pressure. */
+    size_t first = 0;
+    while (first < ramp->n && ramp->col[TR_T][first] < RAMP_HOLD)
+        first++;
+    for (size_t i = first; i < ramp->n; i++)
+        rq[i - first] = ramp->col[TR_Q4][i] + ramp->col[TR_Q5][i];
+    struct fig_curve curves[2] = {
+        {"steady states", c->n, q, p},
+        {"slow flow ramp (transient)", ramp->n - first, rq, ramp->col[TR_P1] + first},
+    };
+    char override_label[64];
+    snprintf(override_label, sizeof override_label, "override %.1f bar", c->p_override * 1e-5);
+    struct fig_point marks[3] = {
+        {"pilot cracking", 0.0, c->p_crack_pilot},
+        {"main cracking", c->Q_crack_main, c->p_crack_main},
+        {override_label, c->Q_rated, c->p_rated},
+    };
+    int rc = ensure_dir(dir, err, errlen);
+    if (rc == 0)
+        rc = emit(fig_static_pq(curves, 2, NULL, marks, 3, title_of(cd), err, errlen), dir,
+                  cd->name, "pq", err, errlen);
+    free(q), free(p), free(rq);
+    return rc;
+}
+
+/* "V1" -> "V<sub>1</sub>", "p_set" -> "p<sub>set</sub>", "h" -> "h". */
+static void key_markup(const char *key, char *out, size_t outlen)
+{
+    const char *underscore = strchr(key, '_');
+    int digits_after_first = key[0] && key[1] != '\0';
+    for (const char *c = key + 1; *c; c++)
+        digits_after_first &= isdigit((unsigned char)*c) != 0;
+    if (underscore)
+        snprintf(out, outlen, "%.*s<sub>%s</sub>", (int)(underscore - key), key, underscore + 1);
+    else if (digits_after_first)
+        snprintf(out, outlen, "%c<sub>%s</sub>", key[0], key + 1);
+    else
+        snprintf(out, outlen, "%s", key);
+}
+
+/* Around the settled pressures: from below the deepest undershoot's reach to
+ * above the highest peak, in bar; NAN when no member overshoots. */
+static void detail_range(const struct study_sweep *sw, double *lo, double *hi)
+{
+    double settled_lo = INFINITY, settled_hi = -INFINITY, top = -INFINITY, span = 0.0;
+    for (int i = 0; i < sw->n; i++) {
+        const struct metrics *m = &sw->runs[i].metrics;
+        settled_lo = fmin(settled_lo, m->p_settled);
+        settled_hi = fmax(settled_hi, m->p_settled);
+        if (isfinite(m->p_peak)) {
+            top = fmax(top, m->p_peak);
+            span = fmax(span, m->overshoot);
+        }
+    }
+    *lo = *hi = NAN;
+    if (span <= 0.0)
+        return;
+    *lo = (settled_lo - 1.4 * span) * 1e-5;
+    *hi = (fmax(top, settled_hi) + 0.5 * span) * 1e-5;
+}
+
+int casefig_sweep(const char *dir, const struct case_def *cd, const struct study_sweep *sw,
+                  char *err, size_t errlen)
+{
+    const struct trace *traces[CASE_SWEEP_MAX];
+    char labels[CASE_SWEEP_MAX][96];
+    const char *label_ptrs[CASE_SWEEP_MAX];
+    char key[64];
+    key_markup(cd->sweep.def->name, key, sizeof key);
+    for (int i = 0; i < sw->n; i++) {
+        traces[i] = &sw->runs[i].sim.trace;
+        snprintf(labels[i], sizeof labels[i], "%s = %s", key, cd->sweep.labels[i]);
+        label_ptrs[i] = labels[i];
+    }
+    if (ensure_dir(dir, err, errlen) != 0)
+        return -1;
+    double lo, hi;
+    detail_range(sw, &lo, &hi);
+    int rc = emit(fig_sweep(traces, label_ptrs, (size_t)sw->n, TR_P1, lo, hi, title_of(cd), err,
+                            errlen),
+                  dir, cd->name, "overlay", err, errlen);
+    for (int i = 0; i < sw->n && rc == 0; i++) {
+        char title[1024];
+        if (snprintf(title, sizeof title, "%s, %s", title_of(cd), labels[i]) >= (int)sizeof title)
+            title[0] = '\0';
+        rc = emit(fig_time_history(traces[i], FIG_PRESSURES, title, err, errlen), dir,
+                  sw->names[i], "pressures", err, errlen);
+    }
+    return rc;
+}

@@ -1,0 +1,24 @@
+/* case_figures.h — the figures of each kind of case, written into a folder
+ * as NAME-KIND.png, NAME-KIND.svg and NAME-KIND.csv (the plotted data):
+ *
+ * - a transient: -pressures, -openings, -flows (paper Fig. 8–13),
+ *   -main-vs-pilot (Fig. 17), -pq (Fig. 18), -step (Fig. 7);
+ * - a static case: -pq, the static curve with its cracking points and the
+ *   slow-ramp transient beside it (Fig. 15–16);
+ * - a sweep: -overlay (p1 of every member) and each member's -pressures
+ *   (Fig. 19–28). */
+#ifndef PRV_CASE_FIGURES_H
+#define PRV_CASE_FIGURES_H
+
+#include <stddef.h>
+
+#include "analysis/study.h"
+
+int casefig_transient(const char *dir, const struct case_def *cd, const struct transient *tr,
+                      char *err, size_t errlen);
+int casefig_static(const char *dir, const struct case_def *cd, const struct study_static *st,
+                   char *err, size_t errlen);
+int casefig_sweep(const char *dir, const struct case_def *cd, const struct study_sweep *sw,
+                  char *err, size_t errlen);
+
+#endif
