@@ -145,7 +145,10 @@ test: $(TEST_BIN) $(BIN)/prv
 
 check: test figures-check
 
+# fontconfig keeps a cache for the life of the process (288 bytes, once):
+# LeakSanitizer is told to ignore that library only.
 asan:
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	$(MAKE) --no-print-directory BUILD=build/asan BIN=build/asan/bin \
 	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" test

@@ -408,8 +408,9 @@ static int read_case_section(struct case_def *cd, const struct ini_doc *doc,
         }
         line_of[which] = e->line;
         if (which == 0) {
-            char dir[CASE_PATH_MAX];
-            dir_of(doc->path, dir, sizeof dir);
+            char dir[CASE_PATH_MAX] = "";
+            if (e->value[0] != '/') /* relative to the case file */
+                dir_of(doc->path, dir, sizeof dir);
             snprintf(cd->valve_path, sizeof cd->valve_path, "%s%s", dir, e->value);
         } else if (which == 1) {
             if (!strcmp(e->value, "transient"))

@@ -92,11 +92,21 @@ static void error_fn(int code, const char *module, const char *function, char *m
 
 /* ---- Set-up and tear-down ------------------------------------------------- */
 
+/* CVODE's name of a return flag; CVodeGetReturnFlagName allocates it. */
+static void flag_name(int flag, char *out, size_t outlen)
+{
+    char *name = CVodeGetReturnFlagName(flag);
+    snprintf(out, outlen, "%s", name ? name : "unknown flag");
+    free(name);
+}
+
 static int sun_fail(int flag, const char *call, char *err, size_t errlen)
 {
     if (flag >= 0)
         return 0;
-    snprintf(err, errlen, "%s failed: %s", call, CVodeGetReturnFlagName(flag));
+    char name[64];
+    flag_name(flag, name, sizeof name);
+    snprintf(err, errlen, "%s failed: %s", call, name);
     return -1;
 }
 
@@ -382,9 +392,10 @@ static int handle_root(struct loop *lp, double t, char *err, size_t errlen)
 
 static int cvode_failed(struct loop *lp, int flag, double t, char *err, size_t errlen)
 {
-    snprintf(err, errlen, "CVODE failed at t = %.9g s: %s%s%s", t,
-             CVodeGetReturnFlagName(flag), lp->ud.cvode_msg[0] ? ": " : "",
-             lp->ud.cvode_msg);
+    char name[64];
+    flag_name(flag, name, sizeof name);
+    snprintf(err, errlen, "CVODE failed at t = %.9g s: %s%s%s", t, name,
+             lp->ud.cvode_msg[0] ? ": " : "", lp->ud.cvode_msg);
     return -1;
 }
 
