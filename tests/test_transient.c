@@ -63,6 +63,9 @@ static void test_strokes_and_order(struct tally *t, const struct transient *tr)
         outside += y < 0 || y > tr->vm.p.y_max || x < 0 || x > tr->vm.p.x_max;
     }
     CHECK(t, outside == 0, "%d rows with a poppet outside its stroke", outside);
+    /* What the output shows at a stop was within rootfinding's reach of it. */
+    CHECK(t, tr->sim.stroke_excess < 1e-9, "integrated opening beyond a stop by %.3g m",
+          tr->sim.stroke_excess);
     CHECK(t, isfinite(tr->sim.t_crack_pilot) && isfinite(tr->sim.t_crack_main),
           "both stages open");
     CHECK(t, tr->sim.t_crack_pilot < tr->sim.t_crack_main,

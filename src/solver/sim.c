@@ -321,7 +321,10 @@ static int record_row(struct sim_result *r, const struct valve_model *vm,
 {
     double s[VALVE_NSTATE];
     memcpy(s, s_in, sizeof s);
-    /* Rootfinding places a contact within its tolerance; show it at the seat. */
+    /* Rootfinding places a contact within its tolerance; show it at the seat,
+     * and keep the largest such excess for the tests. */
+    r->stroke_excess = fmax(r->stroke_excess, fmax(fmax(-s[S_Y], s[S_Y] - vm->p.y_max),
+                                                   fmax(-s[S_X], s[S_X] - vm->p.x_max)));
     clamp(&s[S_Y], 0.0, vm->p.y_max);
     clamp(&s[S_X], 0.0, vm->p.x_max);
     struct valve_flows q;
@@ -376,7 +379,11 @@ static int handle_root(struct loop *lp, double t, char *err, size_t errlen)
     if (sun_fail(CVodeGetRootInfo(lp->cv.mem, roots), "CVodeGetRootInfo", err, errlen))
         return -1;
     double *s = N_VGetArrayPointer(lp->cv.state);
-    sim_apply_events(lp->ud.vm, lp->sp, roots, s, &lp->ud.modes, kinds);
+    const struct valve_model *vm = lp->ud.vm;
+    lp->res->stroke_excess = fmax(lp->res->stroke_excess,
+                                  fmax(fmax(-s[S_Y], s[S_Y] - vm->p.y_max),
+                                       fmax(-s[S_X], s[S_X] - vm->p.x_max)));
+    sim_apply_events(vm, lp->sp, roots, s, &lp->ud.modes, kinds);
     for (int pilot = 0; pilot < 2; pilot++)
         if (kinds[pilot] >= 0 && record_event(lp->res, t, pilot, kinds[pilot]) != 0)
             return snprintf(err, errlen, "out of memory"), -1;

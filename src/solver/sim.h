@@ -31,6 +31,9 @@ struct sim_result {
     double t_crack_pilot, t_crack_main; /* first lift-off, NAN if none */
     double s_final[VALVE_NSTATE];
     struct valve_modes modes_final;
+    /* m: the most any integrated opening went below 0 or past its stroke at an
+     * output time before it was shown at the stop (rootfinding's tolerance) */
+    double stroke_excess;
 };
 
 void sim_result_init(struct sim_result *r);
