@@ -5,6 +5,7 @@
  * copies it. Units in labels come from trace_column_name so the figures
  * and the run CSV never disagree. */
 #include "render/figures.h"
+#include "render/ticks.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -324,6 +325,16 @@ struct plot_figure *fig_pq_trajectory(const struct trace *tr,
     return trajectory(tr, outflow, xlabel, title, err, errlen);
 }
 
+/* A zoomed panel's fixed range, widened to round ticks so that its axis
+ * gets as many labelled ticks as a free one. */
+static void set_detail_range(struct plot_figure *fig, int panel, double lo, double hi)
+{
+    struct plot_ticks tk;
+    if (plot_ticks_choose(lo, hi, 5, 1, &tk) == 0)
+        lo = tk.lo, hi = tk.hi;
+    plot_set_yrange(fig, panel, lo, hi);
+}
+
 /* ---- 5. Parameter sweep --------------------------------------------------------- */
 
 struct plot_figure *fig_sweep(const struct trace *const *traces,
@@ -357,7 +368,7 @@ struct plot_figure *fig_sweep(const struct trace *const *traces,
         snprintf(symbol, sizeof symbol, "%.*s, detail%s", unit ? (int)(unit - label) : (int)strlen(label),
                  label, unit ? unit : "");
         rc = plot_set_ylabel(fig, 1, symbol, err, errlen);
-        plot_set_yrange(fig, 1, detail_lo, detail_hi);
+        set_detail_range(fig, 1, detail_lo, detail_hi);
     }
     return finish(fig, rc);
 }
@@ -402,7 +413,7 @@ static int overshoot_panel(struct plot_figure *fig, const struct trace *tr,
     if (plot_set_ylabel(fig, 1, "p<sub>1</sub>, detail [bar]", err, errlen) != 0 ||
         add_trace_line(fig, 1, tr, TR_T, TR_P1, NULL, err, errlen) != 0)
         return -1;
-    plot_set_yrange(fig, 1, ps - 1.4 * span, pk + 0.7 * span);
+    set_detail_range(fig, 1, ps - 1.4 * span, pk + 0.7 * span);
     /* Between the settled and peak lines, where p1 has long settled: the
      * label stands clear of the curve. */
     double at = tp + 0.6 * (last_time_ms(tr) - tp);
