@@ -14,7 +14,7 @@
 struct run_args {
     const char *case_path;
     const char *out_dir;
-    const char *fig_dir;   /* NULL: no figures */
+    struct casefig_out figures; /* dir NULL: no figures */
     const char *sets[MAX_SETS];
     int n_sets;
 };
@@ -28,7 +28,9 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
         if ((!strcmp(a, "-o") || !strcmp(a, "--out")) && i + 1 < argc) {
             ra->out_dir = argv[++i];
         } else if (!strcmp(a, "--figures") && i + 1 < argc) {
-            ra->fig_dir = argv[++i];
+            ra->figures.dir = argv[++i];
+        } else if (!strcmp(a, "--pdf")) {
+            ra->figures.pdf = 1;
         } else if (!strcmp(a, "--set") && i + 1 < argc) {
             if (ra->n_sets == MAX_SETS) {
                 fprintf(stderr, "prv run: more than %d --set options\n", MAX_SETS);
@@ -39,14 +41,14 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
             ra->sets[ra->n_sets++] = a + 6;
         } else if (a[0] == '-' || ra->case_path) {
             fprintf(stderr, "prv run: unexpected argument '%s'\n"
-                    "usage: prv run CASE [-o DIR] [--figures DIR] [--set KEY=VALUE]...\n", a);
+                    "usage: prv run CASE [-o DIR] [--figures DIR [--pdf]] [--set KEY=VALUE]...\n", a);
             return -1;
         } else {
             ra->case_path = a;
         }
     }
     if (!ra->case_path) {
-        fprintf(stderr, "usage: prv run CASE [-o DIR] [--figures DIR] [--set KEY=VALUE]...\n");
+        fprintf(stderr, "usage: prv run CASE [-o DIR] [--figures DIR [--pdf]] [--set KEY=VALUE]...\n");
         return -1;
     }
     return 0;
@@ -59,7 +61,7 @@ static int run_transient(const struct run_args *ra, const struct case_def *cd, c
     int rc = (int)transient_run(cd, &tr, err, errlen);
     if (rc == 0 && results_save(ra->out_dir, cd, &tr, err, errlen) != 0)
         rc = 1;
-    if (rc == 0 && ra->fig_dir && casefig_transient(ra->fig_dir, cd, &tr, err, errlen) != 0)
+    if (rc == 0 && ra->figures.dir && casefig_transient(&ra->figures, cd, &tr, err, errlen) != 0)
         rc = 1;
     transient_free(&tr);
     return rc;
@@ -72,7 +74,7 @@ static int run_static(const struct run_args *ra, const struct case_def *cd, char
     int rc = (int)study_static_run(cd, &st, err, errlen);
     if (rc == 0 && results_save_static(ra->out_dir, cd, &st, err, errlen) != 0)
         rc = 1;
-    if (rc == 0 && ra->fig_dir && casefig_static(ra->fig_dir, cd, &st, err, errlen) != 0)
+    if (rc == 0 && ra->figures.dir && casefig_static(&ra->figures, cd, &st, err, errlen) != 0)
         rc = 1;
     study_static_free(&st);
     return rc;
@@ -85,7 +87,7 @@ static int run_sweep(const struct run_args *ra, const struct case_def *cd, char 
     int rc = (int)study_sweep_run(cd, &sw, err, errlen);
     if (rc == 0 && results_save_sweep(ra->out_dir, cd, &sw, err, errlen) != 0)
         rc = 1;
-    if (rc == 0 && ra->fig_dir && casefig_sweep(ra->fig_dir, cd, &sw, err, errlen) != 0)
+    if (rc == 0 && ra->figures.dir && casefig_sweep(&ra->figures, cd, &sw, err, errlen) != 0)
         rc = 1;
     study_sweep_free(&sw);
     return rc;

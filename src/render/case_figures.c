@@ -11,18 +11,21 @@
 #include "io/atomic.h"
 #include "render/figures.h"
 
-/* PNG with its CSV, then SVG; the figure is freed. */
-static int emit(struct plot_figure *fig, const char *dir, const char *name, const char *kind,
-                char *err, size_t errlen)
+/* PNG with its CSV, then SVG (and PDF); the figure is freed. */
+static int emit(struct plot_figure *fig, const struct casefig_out *out, const char *name,
+                const char *kind, char *err, size_t errlen)
 {
     if (!fig)
         return -1;
-    char png[2048], svg[2048];
-    snprintf(png, sizeof png, "%s/%s-%s.png", dir, name, kind);
-    snprintf(svg, sizeof svg, "%s/%s-%s.svg", dir, name, kind);
+    char png[2048], svg[2048], pdf[2048];
+    snprintf(png, sizeof png, "%s/%s-%s.png", out->dir, name, kind);
+    snprintf(svg, sizeof svg, "%s/%s-%s.svg", out->dir, name, kind);
+    snprintf(pdf, sizeof pdf, "%s/%s-%s.pdf", out->dir, name, kind);
     int rc = fig_write(fig, png, NULL, err, errlen);
     if (rc == 0)
         rc = plot_render(fig, svg, NULL, NULL, err, errlen);
+    if (rc == 0 && out->pdf)
+        rc = plot_render(fig, pdf, NULL, NULL, err, errlen);
     plot_figure_free(fig);
     return rc;
 }
@@ -40,33 +43,33 @@ static const char *title_of(const struct case_def *cd)
     return cd->title[0] ? cd->title : cd->name;
 }
 
-int casefig_transient(const char *dir, const struct case_def *cd, const struct transient *tr,
+int casefig_transient(const struct casefig_out *out, const struct case_def *cd, const struct transient *tr,
                       char *err, size_t errlen)
 {
     const struct trace *t = &tr->sim.trace;
     const char *title = title_of(cd);
-    if (ensure_dir(dir, err, errlen) != 0)
+    if (ensure_dir(out->dir, err, errlen) != 0)
         return -1;
-    int rc = emit(fig_time_history(t, FIG_PRESSURES, title, err, errlen), dir, cd->name,
+    int rc = emit(fig_time_history(t, FIG_PRESSURES, title, err, errlen), out, cd->name,
                   "pressures", err, errlen);
     if (rc == 0)
-        rc = emit(fig_time_history(t, FIG_OPENINGS, title, err, errlen), dir, cd->name,
+        rc = emit(fig_time_history(t, FIG_OPENINGS, title, err, errlen), out, cd->name,
                   "openings", err, errlen);
     if (rc == 0)
-        rc = emit(fig_time_history(t, FIG_FLOWS, title, err, errlen), dir, cd->name, "flows",
+        rc = emit(fig_time_history(t, FIG_FLOWS, title, err, errlen), out, cd->name, "flows",
                   err, errlen);
     if (rc == 0)
-        rc = emit(fig_main_vs_pilot(t, title, err, errlen), dir, cd->name, "main-vs-pilot",
+        rc = emit(fig_main_vs_pilot(t, title, err, errlen), out, cd->name, "main-vs-pilot",
                   err, errlen);
     if (rc == 0)
-        rc = emit(fig_pq_trajectory(t, title, err, errlen), dir, cd->name, "pq", err, errlen);
+        rc = emit(fig_pq_trajectory(t, title, err, errlen), out, cd->name, "pq", err, errlen);
     if (rc == 0)
-        rc = emit(fig_step_response(t, &tr->metrics, title, err, errlen), dir, cd->name, "step",
+        rc = emit(fig_step_response(t, &tr->metrics, title, err, errlen), out, cd->name, "step",
                   err, errlen);
     return rc;
 }
 
-int casefig_static(const char *dir, const struct case_def *cd, const struct study_static *st,
+int casefig_static(const struct casefig_out *out, const struct case_def *cd, const struct study_static *st,
                    char *err, size_t errlen)
 {
     const struct static_curve *c = &st->curve;
@@ -96,9 +99,9 @@ int casefig_static(const char *dir, const struct case_def *cd, const struct stud
         {"main cracking", c->Q_crack_main, c->p_crack_main},
         {override_label, c->Q_rated, c->p_rated},
     };
-    int rc = ensure_dir(dir, err, errlen);
+    int rc = ensure_dir(out->dir, err, errlen);
     if (rc == 0)
-        rc = emit(fig_static_pq(curves, 2, NULL, marks, 3, title_of(cd), err, errlen), dir,
+        rc = emit(fig_static_pq(curves, 2, NULL, marks, 3, title_of(cd), err, errlen), out,
                   cd->name, "pq", err, errlen);
     free(q), free(p), free(rq);
     return rc;
@@ -140,7 +143,7 @@ static void detail_range(const struct study_sweep *sw, double *lo, double *hi)
     *hi = (fmax(top, settled_hi) + 0.5 * span) * 1e-5;
 }
 
-int casefig_sweep(const char *dir, const struct case_def *cd, const struct study_sweep *sw,
+int casefig_sweep(const struct casefig_out *out, const struct case_def *cd, const struct study_sweep *sw,
                   char *err, size_t errlen)
 {
     const struct trace *traces[CASE_SWEEP_MAX];
@@ -153,18 +156,18 @@ int casefig_sweep(const char *dir, const struct case_def *cd, const struct study
         snprintf(labels[i], sizeof labels[i], "%s = %s", key, cd->sweep.labels[i]);
         label_ptrs[i] = labels[i];
     }
-    if (ensure_dir(dir, err, errlen) != 0)
+    if (ensure_dir(out->dir, err, errlen) != 0)
         return -1;
     double lo, hi;
     detail_range(sw, &lo, &hi);
     int rc = emit(fig_sweep(traces, label_ptrs, (size_t)sw->n, TR_P1, lo, hi, title_of(cd), err,
                             errlen),
-                  dir, cd->name, "overlay", err, errlen);
+                  out, cd->name, "overlay", err, errlen);
     for (int i = 0; i < sw->n && rc == 0; i++) {
         char title[1024];
         if (snprintf(title, sizeof title, "%s, %s", title_of(cd), labels[i]) >= (int)sizeof title)
             title[0] = '\0';
-        rc = emit(fig_time_history(traces[i], FIG_PRESSURES, title, err, errlen), dir,
+        rc = emit(fig_time_history(traces[i], FIG_PRESSURES, title, err, errlen), out,
                   sw->names[i], "pressures", err, errlen);
     }
     return rc;

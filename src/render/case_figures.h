@@ -14,11 +14,17 @@
 
 #include "analysis/study.h"
 
-int casefig_transient(const char *dir, const struct case_def *cd, const struct transient *tr,
-                      char *err, size_t errlen);
-int casefig_static(const char *dir, const struct case_def *cd, const struct study_static *st,
-                   char *err, size_t errlen);
-int casefig_sweep(const char *dir, const struct case_def *cd, const struct study_sweep *sw,
-                  char *err, size_t errlen);
+/* Where the figures go, and whether a PDF of each is written too. */
+struct casefig_out {
+    const char *dir;
+    int pdf;
+};
+
+int casefig_transient(const struct casefig_out *out, const struct case_def *cd,
+                      const struct transient *tr, char *err, size_t errlen);
+int casefig_static(const struct casefig_out *out, const struct case_def *cd,
+                   const struct study_static *st, char *err, size_t errlen);
+int casefig_sweep(const struct casefig_out *out, const struct case_def *cd,
+                  const struct study_sweep *sw, char *err, size_t errlen);
 
 #endif
