@@ -143,7 +143,13 @@ figures-check: $(CHECK_STAMPS)
 test: $(TEST_BIN) $(BIN)/prv
 	@bash tests/run.sh $(BUILD)/tests $(BIN)/prv
 
-check: test figures-check
+# The figures first, then the suite, whose total is the closing line; both
+# run even when the figures differ.
+check:
+	@$(MAKE) --no-print-directory figures-check; figures=$$?; \
+	$(MAKE) --no-print-directory test || exit 1; exit $$figures
+
+.SECONDARY:
 
 # fontconfig keeps a cache for the life of the process (288 bytes, once):
 # LeakSanitizer is told to ignore that library only.
