@@ -100,7 +100,7 @@ $(BUILD)/cases.mk: $(CASES)
 	  v=$$(sed -n 's/^valve *= *\([^ ;]*\).*/\1/p' $$c | head -n 1); \
 	  echo "$(BUILD)/stamps/report/$$n $(BUILD)/stamps/check/$$n: cases/$$v"; \
 	done > $@
-ifneq ($(filter report check figures-check,$(MAKECMDGOALS)),)
+ifneq ($(filter report check figures-check browser-check,$(MAKECMDGOALS)),)
 -include $(BUILD)/cases.mk
 endif
 
@@ -130,6 +130,11 @@ report/build/report.html: report/report.md $(REPORT_STAMPS) $(BIN)/prv
 	SOURCE_DATE_EPOCH=$(REPORT_EPOCH) $(BIN)/prv report $< --data $(BUILD)/out \
 	  --figures figures --cases cases -o $@
 	@echo "report: $@"
+
+# The report in headless Chromium, every image loaded (installs chromium
+# when missing and root).
+browser-check: report/build/report.html
+	@bash tests/report_browser.sh $< $(BUILD)/report-screenshot.png
 
 # Every figure rendered again into build/figures and compared with figures/.
 figures-check: $(CHECK_STAMPS)

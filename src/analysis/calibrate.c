@@ -11,12 +11,9 @@
 #include <ini.h>
 
 #include "analysis/parallel.h"
-#include "analysis/steady.h"
 #include "analysis/transient.h"
 #include "io/atomic.h"
 
-#define NAN_MISFIT 100.0 /* a measure that does not exist: ten tolerances off */
-#define RIPPLE_FROM 0.2  /* s: "the vibration disappeared after 0.2 s" */
 
 /* ---- Reading the file ------------------------------------------------------ */
 
@@ -79,30 +76,13 @@ static int find_run(const struct calibration *cal, const char *name)
     return -1;
 }
 
-/* "run.metric" or a number. */
-static int parse_operand(const struct calibration *cal, const char *text, struct cal_operand *op)
-{
-    char *end;
-    op->number = strtod(text, &end);
-    if (end != text && *end == '\0') {
-        op->run = -1;
-        return 0;
-    }
-    const char *dot = strchr(text, '.');
-    if (!dot || dot == text)
-        return -1;
-    char run[32];
-    size_t n = (size_t)(dot - text);
-    if (n >= sizeof run)
-        return -1;
-    memcpy(run, text, n);
-    run[n] = '\0';
-    op->run = find_run(cal, run);
-    snprintf(op->metric, sizeof op->metric, "%s", dot + 1);
-    return op->run < 0 ? -1 : 0;
-}
-
 static int known_metric(const char *name);
+
+/* Every operand of a target names a run of the file and a known measure. */
+static int operand_ok(const struct calibration *cal, const struct claim_operand *op)
+{
+    return op->is_number || (find_run(cal, op->name) >= 0 && known_metric(op->key));
+}
 
 static int read_target(struct cal_reader *r, const char *key, const char *value)
 {
@@ -113,29 +93,14 @@ static int read_target(struct cal_reader *r, const char *key, const char *value)
     memset(t, 0, sizeof *t);
     snprintf(t->name, sizeof t->name, "%s", key);
     snprintf(t->text, sizeof t->text, "%s", value);
-    char a[96], op[8], b[96], c[96], d[96];
-    int n = sscanf(value, "%95s %7s %95s %95s %95s", a, op, b, c, d);
-    int ok = n >= 3 && parse_operand(cal, a, &t->lhs) == 0 && t->lhs.run >= 0 &&
-             known_metric(t->lhs.metric);
-    if (ok && !strcmp(op, "~") && n == 5 && !strcmp(c, "+-")) {
-        t->kind = CAL_VALUE;
-        t->value = atof(b);
-        t->tol = atof(d);
-        ok = t->tol > 0;
-    } else if (ok && !strcmp(op, "in") && n == 5 && !strcmp(c, "..")) {
-        t->kind = CAL_RANGE;
-        t->lo = atof(b);
-        t->hi = atof(d);
-        ok = t->lo < t->hi;
-    } else if (ok && (!strcmp(op, ">") || !strcmp(op, "<")) && n == 3) {
-        t->kind = op[0] == '>' ? CAL_GREATER : CAL_LESS;
-        ok = parse_operand(cal, b, &t->rhs) == 0 && (t->rhs.run < 0 || known_metric(t->rhs.metric));
-    } else {
-        ok = 0;
-    }
-    if (!ok)
-        return reader_fail(r, "targets", key, "expected 'RUN.MEASURE ~ V +- TOL', "
-                           "'RUN.MEASURE in LO .. HI' or 'RUN.MEASURE > RUN.MEASURE|NUMBER'");
+    char msg[256];
+    if (claim_parse(value, &t->claim, msg, sizeof msg) != 0)
+        return reader_fail(r, "targets", key, msg);
+    int trend = t->claim.kind == CLAIM_GREATER || t->claim.kind == CLAIM_LESS;
+    if (t->claim.lhs.is_number || !operand_ok(cal, &t->claim.lhs) ||
+        (trend && !operand_ok(cal, &t->claim.rhs)))
+        return reader_fail(r, "targets", key,
+                           "an operand names no run of [runs] or no known measure");
     cal->n_targets++;
     return 1;
 }
@@ -275,24 +240,37 @@ static int metric_index(const char *name)
 
 static int known_metric(const char *name) { return metric_index(name) >= 0; }
 
-double cal_operand_value(const struct cal_operand *op, const struct cal_measures m[])
+static double measure_value(const struct cal_measures *cm, const char *key)
 {
-    if (op->run < 0)
-        return op->number;
-    const struct cal_measures *cm = &m[op->run];
-    if (!cm->ok)
+    int i = metric_index(key);
+    if (!cm->ok || i < 0)
         return NAN;
-    int i = metric_index(op->metric);
     return *(const double *)(const void *)((const char *)cm + metric_names[i].offset);
 }
 
-static double late_ripple(const struct trace *tr, double p_settled)
+struct lookup_ctx {
+    const struct calibration *cal;
+    const struct cal_measures *m;
+};
+
+static int lookup_measure(const char *name, const char *key, double *value, void *ctx)
 {
-    double worst = 0.0;
-    for (size_t i = 0; i < tr->n; i++)
-        if (tr->col[TR_T][i] >= RIPPLE_FROM)
-            worst = fmax(worst, fabs(tr->col[TR_P1][i] - p_settled));
-    return worst;
+    const struct lookup_ctx *lc = ctx;
+    int run = find_run(lc->cal, name);
+    if (run < 0 || !known_metric(key))
+        return -1;
+    *value = measure_value(&lc->m[run], key);
+    return 0;
+}
+
+/* Checks target i on the measures m. */
+static void target_result(const struct calibration *cal, int i, const struct cal_measures m[],
+                          struct claim_result *res)
+{
+    struct lookup_ctx lc = {cal, m};
+    char err[128];
+    if (claim_eval(&cal->targets[i].claim, lookup_measure, &lc, res, err, sizeof err) != 0)
+        *res = (struct claim_result){NAN, NAN, 0, CLAIM_NAN_MISFIT};
 }
 
 static void measure_run(const struct case_def *cd, struct cal_measures *out)
@@ -305,9 +283,6 @@ static void measure_run(const struct case_def *cd, struct cal_measures *out)
         return;
     }
     const struct metrics *m = &tr.metrics;
-    const struct valve_model *vm = &tr.vm;
-    struct steady_point pt;
-    double p_static = steady_solve(vm, cd->params.input.Q1, &pt, err, sizeof err) == 0 ? pt.p1 : NAN;
     out->ok = 1;
     out->t_settle_ms = m->t_settle * 1e3;
     out->overshoot_bar = m->overshoot * 1e-5;
@@ -317,9 +292,9 @@ static void measure_run(const struct case_def *cd, struct cal_measures *out)
     out->amplitude_ratio = m->amplitude_ratio;
     out->zeta = m->zeta;
     out->p_settled_bar = m->p_settled * 1e-5;
-    out->override_bar = (p_static - vm->p.k_p * vm->x0 / vm->A_p) * 1e-5;
-    out->main_opening_bar = vm->has_main ? vm->p.k_m * vm->p.y0 / vm->A_m * 1e-5 : NAN;
-    out->ripple_late_bar = late_ripple(&tr.sim.trace, m->p_settled) * 1e-5;
+    out->override_bar = tr.p_override * 1e-5;
+    out->main_opening_bar = tr.main_opening * 1e-5;
+    out->ripple_late_bar = m->ripple_late * 1e-5;
     transient_free(&tr);
 }
 
@@ -355,44 +330,15 @@ void cal_evaluate(const struct calibration *cal, const double values[],
 
 /* ---- Objective -------------------------------------------------------------- */
 
-static double target_misfit(const struct cal_target *t, const struct cal_measures m[], int *met)
-{
-    double a = cal_operand_value(&t->lhs, m);
-    double b = t->kind >= CAL_GREATER ? cal_operand_value(&t->rhs, m) : 0.0;
-    *met = 0;
-    if (isnan(a) || isnan(b))
-        return NAN_MISFIT;
-    switch (t->kind) {
-    case CAL_VALUE: {
-        double z = (a - t->value) / t->tol;
-        *met = fabs(z) <= 1.0;
-        return z * z;
-    }
-    case CAL_RANGE: {
-        double width = t->hi - t->lo;
-        double out = a < t->lo ? t->lo - a : (a > t->hi ? a - t->hi : 0.0);
-        *met = out == 0.0;
-        return (out / (0.25 * width)) * (out / (0.25 * width));
-    }
-    default: {
-        double diff = t->kind == CAL_GREATER ? a - b : b - a;
-        double scale = fmax(fabs(b), 1e-9);
-        *met = diff > 0.0;
-        /* A trend wants a clear margin: 2 % of the compared value. */
-        double shortfall = fmax(0.0, 0.02 - diff / scale);
-        return (shortfall / 0.02) * (shortfall / 0.02);
-    }
-    }
-}
-
 double cal_objective(const struct calibration *cal, const struct cal_measures m[], int met[])
 {
     double sum = 0.0;
     for (int i = 0; i < cal->n_targets; i++) {
-        int ok;
-        sum += target_misfit(&cal->targets[i], m, &ok);
+        struct claim_result res;
+        target_result(cal, i, m, &res);
+        sum += res.misfit;
         if (met)
-            met[i] = ok;
+            met[i] = res.met;
     }
     return sum;
 }
@@ -552,12 +498,15 @@ static void record_targets(FILE *fp, const struct calibration *cal,
     fprintf(fp, "| target | statement | model | met |\n|---|---|---|---|\n");
     for (int i = 0; i < cal->n_targets; i++) {
         const struct cal_target *t = &cal->targets[i];
+        struct claim_result res;
+        target_result(cal, i, m, &res);
         char lhs[32], rhs[32];
-        fmt_value(cal_operand_value(&t->lhs, m), lhs, sizeof lhs);
-        fmt_value(t->kind >= CAL_GREATER ? cal_operand_value(&t->rhs, m) : NAN, rhs, sizeof rhs);
-        if (t->kind >= CAL_GREATER)
-            fprintf(fp, "| %s | `%s` | %s %s %s | %s |\n", t->name, t->text, lhs,
-                    t->kind == CAL_GREATER ? "vs" : "vs", rhs, met[i] ? "yes" : "**no**");
+        fmt_value(res.a, lhs, sizeof lhs);
+        fmt_value(res.b, rhs, sizeof rhs);
+        int trend = t->claim.kind == CLAIM_GREATER || t->claim.kind == CLAIM_LESS;
+        if (trend)
+            fprintf(fp, "| %s | `%s` | %s vs %s | %s |\n", t->name, t->text, lhs, rhs,
+                    met[i] ? "yes" : "**no**");
         else
             fprintf(fp, "| %s | `%s` | %s | %s |\n", t->name, t->text, lhs,
                     met[i] ? "yes" : "**no**");

@@ -12,6 +12,7 @@
  *                  override = r100.override_bar in 4 .. 9     (range)
  *                  v1_slower = r192v2.t_settle_ms > r192.t_settle_ms (trend)
  *
+ * Targets are claims (analysis/claim.h) whose operands are RUN.MEASURE.
  * Each parameter is mapped onto its bounds by a tanh transform, so the
  * simplex never leaves them. */
 #ifndef PRV_CALIBRATE_H
@@ -19,27 +20,17 @@
 
 #include <stdio.h>
 
+#include "analysis/claim.h"
 #include "io/case.h"
 
 #define CAL_MAX_PARAMS 8
 #define CAL_MAX_RUNS 16
 #define CAL_MAX_TARGETS 32
 
-enum cal_target_kind { CAL_VALUE, CAL_RANGE, CAL_GREATER, CAL_LESS };
-
-/* One side of a target: a run's measure, or a number. */
-struct cal_operand {
-    int run;              /* index into runs, or -1 for a number */
-    char metric[48];
-    double number;
-};
-
 struct cal_target {
     char name[64];
     char text[192];       /* as written, for the record */
-    enum cal_target_kind kind;
-    struct cal_operand lhs, rhs;
-    double value, tol, lo, hi;
+    struct claim claim;   /* operands name a run and one of its measures */
 };
 
 struct cal_param {
@@ -95,8 +86,5 @@ int cal_minimise(struct calibration *cal, FILE *log, double *objective,
 /* Writes the record: objective, parameters, each target against the model. */
 int cal_write_record(const struct calibration *cal, double objective, int evals,
                      char *err, size_t errlen);
-
-/* The value of a target's side for the record. */
-double cal_operand_value(const struct cal_operand *op, const struct cal_measures m[]);
 
 #endif

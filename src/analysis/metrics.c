@@ -8,6 +8,7 @@
 /* Excursions above the settled pressure smaller than this share of Po are
  * solver noise around the final value, not overshoot peaks. */
 #define PEAK_FLOOR 1e-3
+#define RIPPLE_FROM 0.2 /* s */
 
 static int is_tail(const struct trace *tr, size_t i, double t_tail)
 {
@@ -87,6 +88,17 @@ static double settling_time(const struct trace *tr, enum trace_col c, double lo,
     return t_last_out;
 }
 
+static double late_ripple(const struct trace *tr, double p_settled)
+{
+    if (tr->col[TR_T][tr->n - 1] < RIPPLE_FROM)
+        return NAN;
+    double worst = 0.0;
+    for (size_t i = 0; i < tr->n; i++)
+        if (tr->col[TR_T][i] >= RIPPLE_FROM)
+            worst = fmax(worst, fabs(tr->col[TR_P1][i] - p_settled));
+    return worst;
+}
+
 static void pressure_measures(const struct trace *tr, struct metrics *m)
 {
     double a1, t1, a2, t2;
@@ -117,6 +129,7 @@ void metrics_compute(const struct trace *tr, enum trace_col settle_col,
     m->p_settled = tail_mean(tr, TR_P1, t_tail);
     m->p_increment = m->p_settled - m->p_initial;
     pressure_measures(tr, m);
+    m->ripple_late = late_ripple(tr, m->p_settled);
 
     m->y_initial = tr->col[TR_Y][0];
     m->y_settled = tail_mean(tr, TR_Y, t_tail);

@@ -26,6 +26,8 @@ struct metrics {
     double x_settled;     /* m */
     double band_lo, band_hi; /* m, the ±2 % band of the settling opening */
     enum trace_col settle_col; /* that opening: TR_Y, or TR_X when direct-acting */
+    double ripple_late;   /* Pa, largest |p1 − p_settled| from 200 ms on (paper:
+                           * "the vibration disappeared after 0.2 s"); NAN if shorter */
     double p_crack_pilot; /* Pa, p1 when x first leaves its seat; NAN if never */
     double p_crack_main;  /* Pa, p1 when y first leaves its seat; NAN if never */
 };

@@ -1,10 +1,12 @@
 /* transient.c — a case from its parameters to its measures. */
 #include "analysis/transient.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "analysis/steady.h"
+#include "model/input.h"
 
 enum transient_status transient_model(const struct case_def *cd, struct valve_model *vm,
                                       char *err, size_t errlen)
@@ -20,6 +22,17 @@ enum transient_status transient_model(const struct case_def *cd, struct valve_mo
     }
     valve_init(vm, &cp->valve, x0, cp->solver.dp_t);
     return TRANSIENT_OK;
+}
+
+static void static_figures(const struct case_def *cd, struct transient *tr)
+{
+    const struct valve_model *vm = &tr->vm;
+    struct steady_point pt;
+    char err[256];
+    double Q_final = input_flow(&cd->params.input, cd->params.solver.t_end);
+    tr->p_static = steady_solve(vm, Q_final, &pt, err, sizeof err) == 0 ? pt.p1 : NAN;
+    tr->p_override = tr->p_static - vm->p.k_p * vm->x0 / vm->A_p;
+    tr->main_opening = vm->has_main ? vm->p.k_m * vm->p.y0 / vm->A_m : NAN;
 }
 
 enum transient_status transient_run(const struct case_def *cd, struct transient *tr,
@@ -40,6 +53,7 @@ enum transient_status transient_run(const struct case_def *cd, struct transient 
     enum trace_col settle = tr->vm.has_main ? TR_Y : TR_X;
     metrics_compute(&tr->sim.trace, settle, tr->sim.t_crack_pilot, tr->sim.t_crack_main,
                     &tr->metrics);
+    static_figures(cd, tr);
     return TRANSIENT_OK;
 }
 

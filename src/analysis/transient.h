@@ -12,6 +12,10 @@ struct transient {
     struct valve_model vm;
     struct sim_result sim;
     struct metrics metrics;
+    /* Static figures of the same valve at the run's final flow: */
+    double p_static;      /* Pa, steady p1 */
+    double p_override;    /* Pa, p_static − pilot cracking pressure k_p x0 / A_p */
+    double main_opening;  /* Pa, k_m y0 / A_m: what opens the main stage; NAN if none */
 };
 
 enum transient_status { TRANSIENT_OK = 0, TRANSIENT_BAD_INPUT = 1, TRANSIENT_SOLVER = 2 };

@@ -18,6 +18,8 @@ static const char usage[] =
     "  prv params                                   the parameter table\n"
     "  prv calibrate FILE                           fit parameters to stated targets\n"
     "  prv figdiff REF NEW [--diff-dir DIR] ...     compare figures (PNG, CSV, folders)\n"
+    "  prv report SOURCE.md --data DIR --figures DIR [--cases DIR] -o OUT.html\n"
+    "                                               the report, from Markdown\n"
     "  prv --help | --version\n"
     "\n"
     "exit codes: 0 ok, 1 bad input, 2 solver failure\n";
@@ -45,6 +47,8 @@ int main(int argc, char **argv)
         return cmd_params(argc - 1, argv + 1);
     if (!strcmp(cmd, "calibrate"))
         return cmd_calibrate(argc - 1, argv + 1);
+    if (!strcmp(cmd, "report"))
+        return cmd_report(argc - 1, argv + 1);
     if (!strcmp(cmd, "figdiff"))
         return figdiff_main(argc - 1, argv + 1);
     fprintf(stderr, "prv: unknown command '%s'\n\n%s", cmd, usage);

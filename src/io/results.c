@@ -60,8 +60,11 @@ void results_write_json(FILE *fp, const struct case_def *cd, const struct transi
     json_number(fp, "amplitude_ratio", m->amplitude_ratio, 0);
     json_number(fp, "zeta", m->zeta, 0);
     json_number(fp, "t_settle_ms", m->t_settle * 1e3, 0);
+    json_number(fp, "ripple_late_bar", m->ripple_late * 1e-5, 0);
     json_number(fp, "p_crack_pilot_bar", m->p_crack_pilot * 1e-5, 0);
     json_number(fp, "p_crack_main_bar", m->p_crack_main * 1e-5, 0);
+    json_number(fp, "override_bar", tr->p_override * 1e-5, 0);
+    json_number(fp, "main_opening_bar", tr->main_opening * 1e-5, 0);
     json_number(fp, "y_settled_mm", m->y_settled * 1e3, 0);
     json_number(fp, "x_settled_mm", m->x_settled * 1e3, 0);
     json_solver(fp, &tr->sim.stats);

@@ -1,0 +1,535 @@
+/* test_report.c — `prv report` on fixture data made here: metrics files,
+ * tiny cairo figures, a valve file and a report source using every
+ * directive. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include "analysis/claim.h"
+#include "harness.h"
+#include "model/params.h"
+#include "report/buf.h"
+#include "report/format.h"
+#include "report/json.h"
+#include "report/report.h"
+
+int cmd_report(int argc, char **argv);
+
+/* LeakSanitizer hook (read only in ASan builds): fontconfig, reached through
+ * cairo's text in the fixture figures, keeps a cache it never frees. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void)
+{
+    return "leak:libfontconfig.so\n";
+}
+
+static char root[256];
+
+static void path_in(char *out, size_t outlen, const char *rel)
+{
+    snprintf(out, outlen, "%s/%s", root, rel);
+}
+
+static void write_text(const char *rel, const char *text)
+{
+    char path[512];
+    path_in(path, sizeof path, rel);
+    FILE *fp = fopen(path, "w");
+    if (fp) {
+        fputs(text, fp);
+        fclose(fp);
+    }
+}
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+/* ---- Fixtures -------------------------------------------------------------- */
+
+struct fixture_case {
+    const char *name;
+    double p_settled, overshoot, t_settle; /* t_settle NaN: null */
+    long steps;
+};
+
+static const struct fixture_case cases[] = {
+    {"transient-100bar", 100.04, 2.743, 116.0, 4321},
+    {"transient-192bar", 192.31, 3.125, 154.2, 5120},
+    {"clearance-100bar-h-0.04mm", 100.01, 2.854, NAN, 3999},
+};
+#define N_CASES (sizeof cases / sizeof cases[0])
+
+static void write_metrics(const struct fixture_case *c)
+{
+    char rel[256], text[2048], settle[32];
+    if (isnan(c->t_settle))
+        snprintf(settle, sizeof settle, "null");
+    else
+        snprintf(settle, sizeof settle, "%.9g", c->t_settle);
+    snprintf(text, sizeof text,
+             "{\n  \"case\": \"%s\",\n  \"x0_mm\": 1.23,\n  \"p_settled_bar\": %.9g,\n"
+             "  \"overshoot_bar\": %.9g,\n  \"overshoot_pct\": 2.5,\n  \"t_peak_ms\": 69.2,\n"
+             "  \"period_ms\": null,\n  \"t_settle_ms\": %s,\n  \"p_crack_pilot_bar\": 95.5,\n"
+             "  \"p_crack_main_bar\": 99.1,\n  \"solver\": {\n"
+             "    \"library\": \"SUNDIALS CVODE 6.5.0\",\n    \"steps\": %ld,\n"
+             "    \"rhs_evals\": %ld,\n    \"events\": 7\n  }\n}\n",
+             c->name, c->p_settled, c->overshoot, settle, c->steps, 2 * c->steps);
+    snprintf(rel, sizeof rel, "data/%s.metrics.json", c->name);
+    write_text(rel, text);
+}
+
+static void write_figure(const char *name, double hue)
+{
+    char path[512], rel[256];
+    snprintf(rel, sizeof rel, "figures/%s.svg", name);
+    path_in(path, sizeof path, rel);
+    cairo_surface_t *s = cairo_svg_surface_create(path, 120, 80);
+    cairo_t *cr = cairo_create(s);
+    cairo_set_source_rgb(cr, hue, 0.3, 1 - hue);
+    cairo_rectangle(cr, 10, 10, 100, 60);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, 15, 50);
+    cairo_set_font_size(cr, 14);
+    cairo_show_text(cr, name);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    snprintf(rel, sizeof rel, "figures/%s.png", name);
+    path_in(path, sizeof path, rel);
+    cairo_surface_t *png = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 12, 8);
+    cairo_surface_write_to_png(png, path);
+    cairo_surface_destroy(png);
+}
+
+static const char valve_ini[] =
+    "; fixture valve\n"
+    "[valve]\n"
+    "variant = two-stage\n"
+    "calibrated = d_a y0\n"
+    "[main]\n"
+    "y0 = 8.1 mm\n"
+    "[orifices]\n"
+    "d_a = 0.6005 mm\n"
+    "[setting]\n"
+    "p_set = 100 bar\n";
+
+static const char included_md[] =
+    "# Calibration record\n\nSome text.\n\n## Targets\n\n| a | b |\n|---|---|\n| 1 | 2 |\n";
+
+/* The source: every directive; a figure referenced before it appears. */
+static const char report_md[] =
+    "# Fixture report\n"
+    "\n"
+    "## The valve\n"
+    "\n"
+    "See @fig-step (before it appears) and @fig-pressures. The settled pressure is\n"
+    "VAL1[{{transient-100bar.p_settled_bar:%.2f}}] bar, VAL2[{{transient-192bar.overshoot_bar:%.3f}}],\n"
+    "VAL3[{{clearance-100bar-h-0.04mm.solver.steps:%d}}] steps, and never settled:\n"
+    "VAL4[{{clearance-100bar-h-0.04mm.t_settle_ms:%.1f}}]. Table ref @tab-metrics.\n"
+    "\n"
+    "| case | settle |\n"
+    "|---|---|\n"
+    "| 192 bar | VAL5[{{transient-192bar.t_settle_ms:%.1f}}] |\n"
+    "\n"
+    "```prv figure\n"
+    "name: pressures\n"
+    "caption: Pressures at *100 bar*, p<sub>1</sub> settles at\n"
+    "  {{transient-100bar.p_settled_bar:%.1f}} bar; compare @fig-step.\n"
+    "```\n"
+    "\n"
+    "### A subsection\n"
+    "\n"
+    "```prv figure\n"
+    "name: step\n"
+    "caption: The step.\n"
+    "```\n"
+    "\n"
+    "```prv table\n"
+    "name: metrics\n"
+    "caption: Measures per case.\n"
+    "cases: transient-100bar, transient-192bar, clearance-100bar-h-0.04mm\n"
+    "columns: p_settled_bar, overshoot_bar:%.3f, t_settle_ms, period_ms, x0_mm\n"
+    "```\n"
+    "\n"
+    "## Parameters\n"
+    "\n"
+    "```prv params\n"
+    "name: params\n"
+    "```\n"
+    "\n"
+    "## Claims\n"
+    "\n"
+    "```prv claims\n"
+    "name: claims\n"
+    "Settling at 100 bar | about 100 ms | transient-100bar.t_settle_ms ~ 100 +- 20\n"
+    "Settling at 192 bar | about 160 ms | transient-192bar.t_settle_ms ~ 160 +- 30\n"
+    "Quiet after 0.2 s | 0.2 s | transient-100bar.ripple_late_bar in 0 .. 1 ?? transient-100bar.t_settle_ms < 200\n"
+    "Small h settles | -- | clearance-100bar-h-0.04mm.t_settle_ms < 200\n"
+    "Order of opening | pilot first | transient-100bar.p_crack_pilot_bar < transient-100bar.p_crack_main_bar\n"
+    "Wrong on purpose | 50 ms | transient-100bar.t_settle_ms ~ 50 +- 5\n"
+    "Not computed | 3.5 to 10 bar | transient-100bar.main_opening_bar in 3.5 .. 10 ?? absent\n"
+    "```\n"
+    "\n"
+    "## Solver\n"
+    "\n"
+    "```prv solver\n"
+    "cases: transient-100bar, transient-192bar\n"
+    "```\n"
+    "\n"
+    "## Calibration\n"
+    "\n"
+    "```prv include\n"
+    "file: %ROOT%/calib.md\n"
+    "```\n"
+    "\n"
+    "## Provenance\n"
+    "\n"
+    "```prv provenance\n"
+    "```\n";
+
+#define N_FIGURE_BLOCKS 2
+#define N_CLAIMS 7
+#define N_CLAIMS_MET 4
+
+/* report_md with %ROOT% replaced. */
+static void write_source(const char *rel, const char *text)
+{
+    struct report_buf b;
+    report_buf_init(&b);
+    for (const char *p = text; *p;) {
+        const char *q = strstr(p, "%ROOT%");
+        if (!q) {
+            report_buf_add(&b, p);
+            break;
+        }
+        report_buf_addn(&b, p, (size_t)(q - p));
+        report_buf_add(&b, root);
+        p = q + 6;
+    }
+    write_text(rel, b.s);
+    report_buf_free(&b);
+}
+
+static int make_fixtures(void)
+{
+    snprintf(root, sizeof root, "/tmp/prv-report-test-XXXXXX");
+    if (!mkdtemp(root))
+        return -1;
+    const char *dirs[] = {"data", "figures", "cases", "cases/valves", "out"};
+    for (size_t i = 0; i < sizeof dirs / sizeof dirs[0]; i++) {
+        char path[512];
+        path_in(path, sizeof path, dirs[i]);
+        if (mkdir(path, 0755) != 0)
+            return -1;
+    }
+    for (size_t i = 0; i < N_CASES; i++)
+        write_metrics(&cases[i]);
+    write_figure("pressures", 0.2);
+    write_figure("step", 0.8);
+    write_text("cases/valves/paper.ini", valve_ini);
+    write_text("cases/transient-100bar.ini", "[case]\nvalve = valves/paper.ini\nrun = transient\n");
+    write_text("calib.md", included_md);
+    write_source("report.md", report_md);
+    return 0;
+}
+
+/* ---- Building -------------------------------------------------------------- */
+
+static int build(const char *source_rel, const char *out_rel, const char *epoch, char *err,
+                 size_t errlen)
+{
+    char source[512], data[512], figures[512], casesdir[512], out[512];
+    path_in(source, sizeof source, source_rel);
+    path_in(data, sizeof data, "data");
+    path_in(figures, sizeof figures, "figures");
+    path_in(casesdir, sizeof casesdir, "cases");
+    path_in(out, sizeof out, out_rel);
+    struct report_opts o = {source, data, figures, casesdir, out, epoch, "test", "prv report test"};
+    return report_build(&o, err, errlen);
+}
+
+static char *read_out(const char *rel)
+{
+    char path[512];
+    path_in(path, sizeof path, rel);
+    return report_read_file(path, NULL);
+}
+
+static int count(const char *hay, const char *needle)
+{
+    int n = 0;
+    for (const char *p = hay; (p = strstr(p, needle)) != NULL; p += strlen(needle))
+        n++;
+    return n;
+}
+
+/* The number printed after MARKER (e.g. "VAL1["). */
+static double value_after(const char *html, const char *marker)
+{
+    const char *p = strstr(html, marker);
+    if (!p)
+        return -12345.0;
+    return strtod(p + strlen(marker), NULL);
+}
+
+static void test_build(struct tally *t)
+{
+    char err[4096] = "";
+    int rc = build("report.md", "out/report.html", "1714521600", err, sizeof err);
+    CHECK(t, rc == 0, "build: %s", err);
+    char *html = read_out("out/report.html");
+    CHECK(t, html != NULL, "report written");
+    if (!html)
+        return;
+    CHECK(t, count(html, "data:image/svg+xml;base64,") == N_FIGURE_BLOCKS,
+          "%d figures embedded, want %d", count(html, "data:image/svg+xml;base64,"),
+          N_FIGURE_BLOCKS);
+    CHECK(t, !strstr(html, "```prv") && !strstr(html, "language-prv"), "a prv block is left");
+    CHECK(t, !strstr(html, "{{") && !strstr(html, "}}"), "an inline value is left");
+    CHECK(t, !strstr(html, "@fig-") && !strstr(html, "@tab-"), "a reference is left");
+    CHECK(t, !strstr(html, "<svg"), "figures are data URIs, not inlined SVG");
+    /* Inline values are the metrics files' numbers. */
+    CHECK_NEAR(t, value_after(html, "VAL1["), 100.04, 0.005, "VAL1 p_settled");
+    CHECK_NEAR(t, value_after(html, "VAL2["), 3.125, 0.0005, "VAL2 overshoot");
+    CHECK_NEAR(t, value_after(html, "VAL3["), 3999, 0, "VAL3 solver.steps");
+    CHECK_NEAR(t, value_after(html, "VAL5["), 154.2, 0.05, "VAL5 in a GFM table");
+    CHECK(t, strstr(html, "VAL4[<span class=\"na\"") != NULL, "null prints as a marked dash");
+    /* Numbering in document order, references resolved before definitions. */
+    CHECK(t, strstr(html, "<a href=\"#fig-step\">Figure 2</a>") != NULL, "forward reference");
+    CHECK(t, strstr(html, "<a href=\"#fig-pressures\">Figure 1</a>") != NULL, "reference");
+    CHECK(t, strstr(html, "<a href=\"#tab-metrics\">Table 1</a>") != NULL, "table reference");
+    CHECK(t, strstr(html, "id=\"fig-pressures\"") && strstr(html, "id=\"tab-claims\""), "anchors");
+    CHECK(t, strstr(html, "<span class=\"label\">Figure 1.</span> Pressures at <em>100 bar</em>"),
+          "caption is Markdown with its number");
+    CHECK(t, strstr(html, "settles at 100.0 bar"), "inline value in a caption");
+    /* Contents and numbered headings; the date comes from SOURCE_DATE_EPOCH. */
+    CHECK(t, strstr(html, "<nav class=\"toc\""), "contents");
+    CHECK(t, strstr(html, "<span class=\"secno\">1.1</span>A subsection"), "numbered h3");
+    CHECK(t, strstr(html, "date 2024-05-01"), "date from SOURCE_DATE_EPOCH");
+    CHECK(t, strstr(html, "@media print") && strstr(html, "size:A4"), "print style sheet");
+    free(html);
+}
+
+static void test_tables(struct tally *t)
+{
+    char *html = read_out("out/report.html");
+    if (!html)
+        return;
+    /* Metrics table: headers with units, explicit format, nulls. */
+    CHECK(t, strstr(html, "settling time <span class=\"unit\">[ms]</span>"), "header unit ms");
+    CHECK(t, strstr(html, "<td class=\"num\">3.125</td>"), "column format %%.3f");
+    CHECK(t, strstr(html, "<td class=\"num\">154.2</td>"), "default ms format");
+    CHECK(t, count(html, "<td class=\"num na\"") == 4, "3 null periods + 1 null settle: %d",
+          count(html, "<td class=\"num na\""));
+    /* Every parameter of the one table is listed. */
+    size_t n;
+    const struct param_def *defs = param_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        char want[96];
+        snprintf(want, sizeof want, "<td><code>%s</code></td>", defs[i].name);
+        CHECK(t, strstr(html, want) != NULL, "parameter %s is missing", defs[i].name);
+    }
+    CHECK(t, count(html, "A, calibrated") == 2, "two calibrated parameters: %d",
+          count(html, "A, calibrated"));
+    CHECK(t, strstr(html, "0.6005 mm"), "the valve file's value, not the default");
+    /* Claims: a row per statement, misses marked, a summary, the fallback. */
+    CHECK(t, count(html, "<tr class=\"met\">") == N_CLAIMS_MET, "met rows %d",
+          count(html, "<tr class=\"met\">"));
+    CHECK(t, count(html, "<tr class=\"miss\">") == N_CLAIMS - N_CLAIMS_MET, "missed rows %d",
+          count(html, "<tr class=\"miss\">"));
+    char summary[128];
+    snprintf(summary, sizeof summary, "Reproduced by the model: %d of %d statements. "
+             "Not reproduced: 4, 6, 7.", N_CLAIMS_MET, N_CLAIMS);
+    CHECK(t, strstr(html, summary), "claims summary");
+    CHECK(t, strstr(html, "stated alternative"), "fallback noted");
+    CHECK(t, strstr(html, "not computed: no alternative"), "absent measure shown, not hidden");
+    /* Solver table and the include with demoted headings. */
+    CHECK(t, strstr(html, "<td class=\"num\">4321</td>") && strstr(html, "SUNDIALS CVODE 6.5.0"),
+          "solver statistics");
+    CHECK(t, strstr(html, "<h3>Calibration record</h3>") && strstr(html, "<h4>Targets</h4>"),
+          "included headings demoted below h2");
+    /* Provenance. */
+    CHECK(t, strstr(html, "SHA-256") && strstr(html, "paper.ini") &&
+             strstr(html, "transient-100bar.ini"), "case files hashed");
+    CHECK(t, strstr(html, "cmark-gfm") && strstr(html, "GSL") && strstr(html, "SUNDIALS"),
+          "library versions");
+    CHECK(t, strstr(html, "pressures.svg") && strstr(html, "transient-192bar.metrics.json"),
+          "inputs hashed");
+    free(html);
+}
+
+static void test_deterministic(struct tally *t)
+{
+    char err[4096];
+    CHECK(t, build("report.md", "out/again.html", "1714521600", err, sizeof err) == 0, "%s", err);
+    char *a = read_out("out/report.html"), *b = read_out("out/again.html");
+    CHECK(t, a && b && !strcmp(a, b), "two builds with one SOURCE_DATE_EPOCH differ");
+    free(b);
+    CHECK(t, build("report.md", "out/unset.html", NULL, err, sizeof err) == 0, "%s", err);
+    b = read_out("out/unset.html");
+    CHECK(t, b && strstr(b, "date unset") && strcmp(a ? a : "", b) != 0, "date unset");
+    free(a);
+    free(b);
+    CHECK(t, build("report.md", "out/bad.html", "yesterday", err, sizeof err) != 0,
+          "a malformed SOURCE_DATE_EPOCH is refused");
+}
+
+/* A source that must fail on LINE with WANT in the message, writing nothing. */
+static void fails(struct tally *t, const char *what, const char *source, int line,
+                  const char *want)
+{
+    char err[4096] = "", out[512], needle[64];
+    write_source("bad.md", source);
+    int rc = build("bad.md", "out/bad.html", "0", err, sizeof err);
+    CHECK(t, rc != 0, "%s: the build should fail", what);
+    snprintf(needle, sizeof needle, "bad.md:%d: ", line);
+    CHECK(t, strstr(err, needle) != NULL, "%s: '%s' does not name line %d", what, err, line);
+    CHECK(t, strstr(err, want) != NULL, "%s: '%s' lacks '%s'", what, err, want);
+    path_in(out, sizeof out, "out/bad.html");
+    CHECK(t, !exists(out), "%s: a report was written", what);
+}
+
+static void test_errors(struct tally *t)
+{
+    fails(t, "unknown key", "# T\n\nText\n\nvalue {{transient-100bar.nope_ms:%.1f}}\n", 5,
+          "unknown key 'nope_ms'");
+    fails(t, "unknown case", "# T\n\n| a |\n|---|\n| {{no-such-case.p_settled_bar}} |\n", 5,
+          "unknown case 'no-such-case'");
+    fails(t, "unknown figure", "# T\n\n```prv figure\nname: nowhere\ncaption: x\n```\n", 4,
+          "unknown figure 'nowhere'");
+    fails(t, "unknown reference", "# T\n\nSee\n@fig-nowhere.\n", 4, "unknown reference '@fig-nowhere'");
+    fails(t, "unknown table reference", "# T\n\n@tab-x\n", 3, "unknown reference");
+    fails(t, "unknown directive", "# T\n\n\n```prv chart\nname: x\n```\n", 4,
+          "unknown directive");
+    fails(t, "unknown column", "```prv table\ncases: transient-100bar\ncolumns: zeta\n```\n", 3,
+          "unknown key 'zeta'");
+    fails(t, "bad format", "x {{transient-100bar.p_settled_bar:%s}}\n", 1, "bad format");
+    fails(t, "bad claim", "```prv claims\na | b | transient-100bar.t_settle_ms ~ 100\n```\n", 2,
+          "expected");
+    fails(t, "claim on unknown key",
+          "\n```prv claims\n\na | b | transient-100bar.zz_ms < 1\n```\n", 4, "unknown key");
+    fails(t, "duplicate figure",
+          "```prv figure\nname: step\ncaption: a\n```\n\n```prv figure\nname: step\n```\n", 7,
+          "defined twice");
+    fails(t, "unknown field", "```prv figure\nname: step\ncolour: red\n```\n", 3,
+          "unknown field 'colour'");
+    fails(t, "unclosed value", "a\n\nb {{transient-100bar.p_settled_bar\n", 3, "without '}}'");
+    fails(t, "reference in a caption",
+          "```prv figure\nname: step\ncaption: see\n  @fig-elsewhere\n```\n", 3,
+          "unknown reference");
+    fails(t, "missing include", "# T\n\n```prv include\nfile: /nonexistent/x.md\n```\n", 4,
+          "No such file");
+    fails(t, "missing valve file", "```prv params\nvalve: valves/none.ini\n```\n", 2,
+          "prv params");
+}
+
+/* ---- The command and the small modules -------------------------------------- */
+
+static void test_command(struct tally *t)
+{
+    char source[512], data[512], figures[512], casesdir[512], out[512];
+    path_in(source, sizeof source, "report.md");
+    path_in(data, sizeof data, "data");
+    path_in(figures, sizeof figures, "figures");
+    path_in(casesdir, sizeof casesdir, "cases");
+    path_in(out, sizeof out, "out/cmd/report.html");
+    char *argv[] = {"report", source, "--data", data, "--figures", figures, "--cases", casesdir,
+                    "-o", out, NULL};
+    setenv("SOURCE_DATE_EPOCH", "1714521600", 1);
+    CHECK(t, cmd_report(10, argv) == 0, "prv report exits 0");
+    CHECK(t, exists(out), "prv report writes -o, creating its directory");
+    char *bad_argv[] = {"report", source, "--data", data, NULL};
+    CHECK(t, cmd_report(4, bad_argv) == 1, "missing options exit 1");
+    unsetenv("SOURCE_DATE_EPOCH");
+}
+
+static void test_json(struct tally *t)
+{
+    struct report_json j;
+    char err[256];
+    int rc = report_json_parse("{\"a\": 1.5e2, \"n\": null, \"s\": \"x\\\"y\", \"o\": {\"k\": -3,"
+                               " \"p\": {\"q\": true}}, \"z\": 0}", &j, err, sizeof err);
+    CHECK(t, rc == 0, "parse: %s", err);
+    if (rc == 0) {
+        const struct report_json_entry *e = report_json_find(&j, "a");
+        CHECK(t, e && e->type == RJ_NUMBER && e->number == 150, "number");
+        e = report_json_find(&j, "n");
+        CHECK(t, e && e->type == RJ_NULL && isnan(e->number), "null");
+        e = report_json_find(&j, "s");
+        CHECK(t, e && e->type == RJ_STRING && !strcmp(e->string, "x\"y"), "string");
+        e = report_json_find(&j, "o.p.q");
+        CHECK(t, e && e->type == RJ_BOOL && e->number == 1, "nested path");
+        CHECK(t, report_json_find(&j, "o.k") && j.n == 6, "flat entries: %zu", j.n);
+        report_json_free(&j);
+    }
+    CHECK(t, report_json_parse("{\"a\": [1]}", &j, err, sizeof err) != 0, "arrays refused");
+    CHECK(t, report_json_parse("{\"a\": 1,\n \"b\" 2}", &j, err, sizeof err) != 0 &&
+             strstr(err, "line 2"), "error names the line: %s", err);
+    CHECK(t, report_json_parse("{\"a\": 1} x", &j, err, sizeof err) != 0, "trailing text");
+}
+
+static void test_format(struct tally *t)
+{
+    char out[64];
+    report_format_value(3.14159, "%.2f", out, sizeof out);
+    CHECK(t, !strcmp(out, "3.14"), "%s", out);
+    report_format_value(41.6, "%d", out, sizeof out);
+    CHECK(t, !strcmp(out, "42"), "%%d rounds: %s", out);
+    report_format_value(NAN, "%.1f", out, sizeof out);
+    CHECK(t, !strcmp(out, REPORT_NA), "NaN is a dash");
+    report_format_value(-0.001, "%.1f", out, sizeof out);
+    CHECK(t, !strcmp(out, "0.0"), "no negative zero: %s", out);
+    CHECK(t, !report_format_ok("%s") && !report_format_ok("%.1f%n") && !report_format_ok("x%f"),
+          "only one numeric conversion");
+    CHECK(t, report_format_ok("%+8.3e") && report_format_ok("%g"), "flags, width, precision");
+    CHECK(t, !strcmp(report_key_unit("overshoot_pct"), "%") &&
+             !strcmp(report_key_unit("x0_mm"), "mm") && !strcmp(report_key_unit("zeta"), ""),
+          "units from suffixes");
+    struct report_buf b;
+    report_buf_init(&b);
+    report_buf_base64(&b, (const unsigned char *)"prvsim!", 7);
+    CHECK(t, b.s && !strcmp(b.s, "cHJ2c2ltIQ=="), "base64: %s", b.s ? b.s : "");
+    report_buf_free(&b);
+}
+
+static void cleanup(void)
+{
+    char cmd[320];
+    if (strncmp(root, "/tmp/prv-report-test-", 21) != 0)
+        return;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", root);
+    if (system(cmd) != 0)
+        fprintf(stderr, "could not remove %s\n", root);
+}
+
+int main(void)
+{
+    struct tally t = {0, 0};
+    test_json(&t);
+    test_format(&t);
+    if (make_fixtures() != 0) {
+        fprintf(stderr, "fixtures: %s\n", strerror(errno));
+        t.failed++;
+        return tally_report(&t, "report");
+    }
+    test_build(&t);
+    test_tables(&t);
+    test_deterministic(&t);
+    test_errors(&t);
+    test_command(&t);
+    if (!getenv("PRV_KEEP_FIXTURES"))
+        cleanup();
+    else
+        printf("fixtures kept in %s\n", root);
+    return tally_report(&t, "report");
+}
