@@ -247,3 +247,49 @@ double param_display(const struct param_def *d, double si)
     double f = units_factor(d->kind, d->unit);
     return f > 0 ? si / f : si;
 }
+
+static void format_list(const struct datasheet_params *ds, char *out, size_t outlen)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < ds->n_settings && used < outlen; i++)
+        used += (size_t)snprintf(out + used, outlen - used, "%s%.6g", i ? ", " : "",
+                                 ds->settings[i] * 1e-5);
+    if (used < outlen)
+        snprintf(out + used, outlen - used, " bar");
+}
+
+void param_format_value(const struct case_params *cp, const struct param_def *d, char *out,
+                        size_t outlen)
+{
+    if (d->kind == UK_CHOICE) {
+        param_choice_word(d, (int)param_get(cp, d), out, outlen);
+    } else if (d->kind == UK_TABLE) {
+        if (cp->input.n_table)
+            snprintf(out, outlen, "%d points", cp->input.n_table);
+        else
+            snprintf(out, outlen, "none");
+    } else if (d->kind == UK_PRESSURE_LIST) {
+        if (cp->datasheet.n_settings)
+            format_list(&cp->datasheet, out, outlen);
+        else
+            snprintf(out, outlen, "none");
+    } else {
+        snprintf(out, outlen, "%.6g%s%s", param_display(d, param_get(cp, d)),
+                 d->unit ? " " : "", d->unit ? d->unit : "");
+    }
+}
+
+void param_format_range(const struct param_def *d, char *out, size_t outlen)
+{
+    if (d->kind == UK_CHOICE)
+        snprintf(out, outlen, "%s", d->choices);
+    else if (d->kind == UK_TABLE)
+        snprintf(out, outlen, "TIME FLOW; ...");
+    else if (d->kind == UK_PRESSURE_LIST)
+        snprintf(out, outlen, "P, P, ... (up to %d)", DATASHEET_MAX_SETTINGS);
+    else
+        snprintf(out, outlen, "%s%.4g .. %.4g]%s%s", d->min_open ? "(" : "[",
+                 param_display(d, d->min), param_display(d, d->max), d->unit ? " " : "",
+                 d->unit ? d->unit : "");
+}

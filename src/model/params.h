@@ -108,4 +108,12 @@ void param_choice_word(const struct param_def *d, int index, char *out, size_t o
 /* Value in the parameter's display unit. */
 double param_display(const struct param_def *d, double si);
 
+/* The value of d in cp as the edges show it: "14 mm", "two-stage",
+ * "3 points", "50, 100, 150 bar"; "none" for an empty table or list. */
+void param_format_value(const struct case_params *cp, const struct param_def *d, char *out,
+                        size_t outlen);
+/* Its allowed range: "(0 .. 200] mm", "two-stage|no-spool|...", or the form
+ * of a table or list. */
+void param_format_range(const struct param_def *d, char *out, size_t outlen);
+
 #endif

@@ -8,15 +8,6 @@
 #include "io/case.h"
 #include "model/params.h"
 
-#define UNBOUNDED 1e29
-
-static void fmt_number(double v, char *out, size_t outlen)
-{
-    if (v >= UNBOUNDED)
-        snprintf(out, outlen, "\xE2\x88\x9E"); /* ∞ */
-    else
-        snprintf(out, outlen, "%.6g", v);
-}
 
 /* Which setting parameter is in force: x0, p_crack or p_set. */
 static int setting_unused(const struct case_def *cd, const struct param_def *d)
@@ -31,35 +22,10 @@ static int setting_unused(const struct case_def *cd, const struct param_def *d)
 static void value_text(const struct case_def *cd, const struct param_def *d, char *out,
                        size_t outlen)
 {
-    double si = param_get(&cd->params, d);
-    if (d->kind == UK_CHOICE) {
-        param_choice_word(d, (int)si, out, outlen);
-    } else if (d->kind == UK_TABLE) {
-        snprintf(out, outlen, "%d points", cd->params.input.n_table);
-    } else if (setting_unused(cd, d)) {
+    if (setting_unused(cd, d))
         snprintf(out, outlen, "not used");
-    } else {
-        char num[64];
-        fmt_number(param_display(d, si), num, sizeof num);
-        snprintf(out, outlen, "%s%s%s", num, d->unit ? " " : "", d->unit ? d->unit : "");
-    }
-}
-
-static void range_text(const struct param_def *d, char *out, size_t outlen)
-{
-    if (d->kind == UK_CHOICE) {
-        snprintf(out, outlen, "%s", d->choices);
-        return;
-    }
-    if (d->kind == UK_TABLE) {
-        snprintf(out, outlen, "TIME FLOW; \xE2\x80\xA6");
-        return;
-    }
-    char lo[64], hi[64];
-    fmt_number(param_display(d, d->min), lo, sizeof lo);
-    fmt_number(d->max >= UNBOUNDED ? d->max : param_display(d, d->max), hi, sizeof hi);
-    snprintf(out, outlen, "%s%s \xE2\x80\xA6 %s]%s%s", d->min_open ? "(" : "[", lo, hi,
-             d->unit ? " " : "", d->unit ? d->unit : "");
+    else
+        param_format_value(&cd->params, d, out, outlen);
 }
 
 static void origin_text(const struct case_def *cd, size_t i, char *out, size_t outlen)
@@ -89,7 +55,7 @@ static void param_row(struct report_buf *out, const struct case_def *cd, size_t 
 {
     char value[256], range[256], source[64], origin[CASE_PATH_MAX + 16];
     value_text(cd, d, value, sizeof value);
-    range_text(d, range, sizeof range);
+    param_format_range(d, range, sizeof range);
     origin_text(cd, i, origin, sizeof origin);
     int calibrated = i < sizeof cd->calibrated && cd->calibrated[i];
     snprintf(source, sizeof source, "%s%s", d->source, calibrated ? ", calibrated" : "");
