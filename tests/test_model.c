@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "model/input.h"
 #include "model/params.h"
 #include "model/units.h"
 #include "model/valve.h"
@@ -202,6 +203,29 @@ static void test_continuity(struct tally *t)
           "seated poppets hold still");
 }
 
+/* Q1(t) by hand for each profile, and the times where it is not smooth. */
+static void test_input_profiles(struct tally *t)
+{
+    struct input_params in = {.profile = INPUT_STEP, .Q1 = 1.54e-4, .t_step = 0.01};
+    CHECK(t, input_flow(&in, 0.005) == 0.0 && input_flow(&in, 0.01) == 1.54e-4,
+          "step: 0 before, Q1 from t_step on");
+    double bp[8];
+    CHECK(t, input_breakpoints(&in, 0.5, bp, 8) == 1 && bp[0] == 0.01, "step breakpoint");
+    in.profile = INPUT_RAMP, in.t_ramp = 0.1;
+    CHECK_NEAR(t, input_flow(&in, 0.035), 0.25 * 1.54e-4, 1e-18, "ramp a quarter up");
+    CHECK(t, input_flow(&in, 0.2) == 1.54e-4, "ramp done");
+    CHECK(t, input_breakpoints(&in, 0.5, bp, 8) == 2 && bp[1] == 0.11, "ramp breakpoints");
+    in.profile = INPUT_TABLE, in.n_table = 3;
+    in.table_t[0] = 0.0, in.table_Q[0] = 1e-4;
+    in.table_t[1] = 0.1, in.table_Q[1] = 1e-4;
+    in.table_t[2] = 0.3, in.table_Q[2] = 2e-4;
+    CHECK_NEAR(t, input_flow(&in, 0.2), 1.5e-4, 1e-18, "table: linear between points");
+    CHECK(t, input_flow(&in, 1.0) == 2e-4, "table: last value held");
+    CHECK(t, input_breakpoints(&in, 0.5, bp, 8) == 2, "table breakpoints inside the run");
+    in.profile = INPUT_STEP, in.t_step = 0.0;
+    CHECK(t, input_breakpoints(&in, 0.5, bp, 8) == 0, "a step at t = 0 needs no restart");
+}
+
 int main(void)
 {
     struct tally t = {0};
@@ -211,5 +235,6 @@ int main(void)
     test_force_laws(&t);
     test_jacobian(&t);
     test_continuity(&t);
+    test_input_profiles(&t);
     return tally_report(&t, "model");
 }
