@@ -39,8 +39,13 @@ DEPS_STAMP := $(BUILD)/.deps-ok
 CASES := $(sort $(wildcard cases/*.ini))
 CASE_NAMES := $(patsubst cases/%.ini,%,$(CASES))
 N_CASES := $(words $(CASE_NAMES))
-REPORT_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/report/%)
-CHECK_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/check/%)
+# Datasheets: the paper's valve and every variant.
+SHEET_VALVES := cases/valves/paper.ini $(sort $(wildcard cases/variants/*.ini))
+SHEET_NAMES := $(basename $(notdir $(SHEET_VALVES)))
+REPORT_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/report/%) \
+  $(SHEET_NAMES:%=$(BUILD)/stamps/report/datasheet-%)
+CHECK_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/check/%) \
+  $(SHEET_NAMES:%=$(BUILD)/stamps/check/datasheet-%)
 
 # Figure CSVs are compared column by column with tolerances derived from the
 # solver's (README, "Figure regression"): 1000 x atol_p for pressures, ...
@@ -121,6 +126,25 @@ $(BUILD)/stamps/report/%: cases/%.ini $(BIN)/prv
 $(BUILD)/stamps/check/%: cases/%.ini $(BIN)/prv
 	$(call run_case,$(BUILD)/check/out,$(BUILD)/figures)
 
+# run_sheet PDF-DIR FIGURE-DIR
+define run_sheet
+	@mkdir -p $(@D)
+	@start=$$(date +%s.%N); \
+	$(BIN)/prv datasheet $< -o $(1)/$* --figures $(2) >/dev/null || exit $$?; \
+	awk -v s=$$start -v e=$$(date +%s.%N) -v c='datasheet $*' \
+	  'BEGIN { printf "[datasheet] %s %.2f s\n", c, e - s }'
+	@touch $@
+endef
+
+$(BUILD)/stamps/report/datasheet-paper: $(BUILD)/stamps/report/datasheet-%: cases/valves/%.ini $(BIN)/prv
+	$(call run_sheet,report/build/datasheets,figures)
+$(BUILD)/stamps/report/datasheet-%: cases/variants/%.ini $(BIN)/prv
+	$(call run_sheet,report/build/datasheets,figures)
+$(BUILD)/stamps/check/datasheet-paper: $(BUILD)/stamps/check/datasheet-%: cases/valves/%.ini $(BIN)/prv
+	$(call run_sheet,$(BUILD)/check/datasheets,$(BUILD)/figures)
+$(BUILD)/stamps/check/datasheet-%: cases/variants/%.ini $(BIN)/prv
+	$(call run_sheet,$(BUILD)/check/datasheets,$(BUILD)/figures)
+
 REPORT_EPOCH = $(or $(SOURCE_DATE_EPOCH),$(shell git log -1 --format=%ct 2>/dev/null),0)
 
 report: report/build/report.html
@@ -154,7 +178,7 @@ check:
 	@$(MAKE) --no-print-directory figures-check; figures=$$?; \
 	$(MAKE) --no-print-directory test || exit 1; exit $$figures
 
-.SECONDARY:
+.SECONDARY: $(TEST_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/tests/bench_transient.o
 
 # fontconfig keeps a cache for the life of the process (288 bytes, once):
 # LeakSanitizer is told to ignore that library only.

@@ -16,6 +16,7 @@ static const char usage[] =
     "                                               DIR/NAME.metrics.json, and figures\n"
     "                                               (PNG, SVG, CSV; --pdf adds PDF)\n"
     "  prv params                                   the parameter table\n"
+    "  prv datasheet VALVE.ini [-o DIR]             datasheet.pdf and charts of a valve\n"
     "  prv calibrate FILE                           fit parameters to stated targets\n"
     "  prv figdiff REF NEW [--diff-dir DIR] ...     compare figures (PNG, CSV, folders)\n"
     "  prv report SOURCE.md --data DIR --figures DIR [--cases DIR] -o OUT.html\n"
@@ -47,6 +48,8 @@ int main(int argc, char **argv)
         return cmd_params(argc - 1, argv + 1);
     if (!strcmp(cmd, "calibrate"))
         return cmd_calibrate(argc - 1, argv + 1);
+    if (!strcmp(cmd, "datasheet"))
+        return cmd_datasheet(argc - 1, argv + 1);
     if (!strcmp(cmd, "report"))
         return cmd_report(argc - 1, argv + 1);
     if (!strcmp(cmd, "figdiff"))

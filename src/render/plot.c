@@ -1898,6 +1898,39 @@ int plot_render(const struct plot_figure *fig, const char *path,
     return 0;
 }
 
+int plot_draw(const struct plot_figure *fig, cairo_t *cr, double x, double y,
+              double w_pt, double h_pt, char *err, size_t errlen)
+{
+    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+        return fail(err, errlen, "plot_draw: %s", cairo_status_to_string(cairo_status(cr)));
+    /* The same figure at the rectangle's size: the layout reads only
+     * width_mm and height_mm, and the copy shares the (const) data. */
+    struct plot_figure sized = *fig;
+    sized.width_mm = w_pt / PT_PER_MM;
+    sized.height_mm = h_pt / PT_PER_MM;
+    cairo_save(cr);
+    cairo_translate(cr, x, y);
+    cairo_rectangle(cr, 0, 0, w_pt, h_pt);
+    cairo_clip(cr);
+    PangoFontMap *fonts = pango_cairo_font_map_new();
+    struct render r = {cr, make_pango(fonts, cr), NULL, NULL};
+    struct geom g;
+    struct fixed_text ft;
+    compute_geometry(&r, &sized, &g, &ft);
+    draw_figure(&r, &sized, &g, &ft);
+    g_object_unref(r.pango);
+    g_object_unref(fonts);
+    cairo_restore(cr);
+    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+        return fail(err, errlen, "plot_draw: %s", cairo_status_to_string(cairo_status(cr)));
+    return 0;
+}
+
+void plot_source_date(char *buf, size_t len)
+{
+    build_date(buf, len);
+}
+
 void plot_data_to_device(const struct plot_layout *layout, int panel,
                          double x, double y, double *dev_x, double *dev_y)
 {

@@ -26,6 +26,8 @@
 
 #include <stddef.h>
 
+#include <cairo.h>
+
 #define PLOT_MAX_PANELS 6
 
 struct plot_figure;
@@ -131,6 +133,18 @@ struct plot_layout {
 int plot_render(const struct plot_figure *fig, const char *path,
                 const struct plot_render_opts *opts, struct plot_layout *layout,
                 char *err, size_t errlen);
+
+/* Draws the figure onto an existing cairo context (e.g. a page of a
+ * multi-page PDF) into the rectangle at (x, y) of w_pt × h_pt in the
+ * context's user units (points), laid out as if the figure were that size.
+ * The rectangle is painted white and everything stays inside it; the
+ * context's state is restored. Returns 0, or -1 when cr is in error. */
+int plot_draw(const struct plot_figure *fig, cairo_t *cr, double x, double y,
+              double w_pt, double h_pt, char *err, size_t errlen);
+
+/* The PDF date of the build: SOURCE_DATE_EPOCH as ISO 8601 UTC
+ * ("1970-01-01T00:00:00Z" when unset or invalid), as plot_render uses. */
+void plot_source_date(char *buf, size_t len);
 
 /* Maps data (x, y) of a panel to device coordinates of a rendered layout. */
 void plot_data_to_device(const struct plot_layout *layout, int panel,

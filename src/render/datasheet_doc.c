@@ -1,0 +1,1100 @@
+/* datasheet_doc.c — charts and the A4 PDF of a datasheet (datasheet_doc.h).
+ *
+ * Inputs are SI (struct datasheet); charts and tables show bar, L/min, ms.
+ * The charts are plot.h figures, drawn onto the PDF pages with plot_draw;
+ * the page text and the tables are set here with pango on the same cairo
+ * context. */
+#include "render/datasheet_doc.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cairo-pdf.h>
+#include <pango/pangocairo.h>
+
+#include "io/atomic.h"
+#include "render/figures.h"
+
+static const double bar_per_pa = 1e-5, lpm_per_si = 6e4, ms_per_s = 1e3;
+
+/* A4 in points; a chart fills the text width. */
+static const double page_w = 595.276, page_h = 841.89;
+static const double margin_x = 42.0, margin_top = 36.0, margin_bottom = 36.0;
+static const double chart_h = 330.0;
+#define PT_PER_MM (72.0 / 25.4)
+
+static int fail(char *err, size_t errlen, const char *fmt, ...)
+{
+    if (err && errlen) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, errlen, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+/* The smallest 1, 2 or 5 × 10^k multiple of half a decade at or above v. */
+static double round_up(double v)
+{
+    if (!(v > 0))
+        return 1.0;
+    double step = pow(10.0, floor(log10(v))) / 2.0;
+    return ceil(v / step - 1e-9) * step;
+}
+
+static void setting_label(const struct datasheet *ds, int i, char *buf, size_t len)
+{
+    snprintf(buf, len, "setting %.0f bar", ds->set[i].p_setting * bar_per_pa);
+}
+
+/* ---- Charts ------------------------------------------------------------------ */
+
+static const char *const chart_names[DSDOC_N_CHARTS] = {
+    [DSDOC_PQ] = "pq", [DSDOC_CRACKING] = "cracking", [DSDOC_MINIMUM] = "minimum",
+    [DSDOC_STEP] = "step", [DSDOC_STABILITY] = "stability",
+};
+
+const char *dsdoc_chart_name(enum dsdoc_chart chart)
+{
+    return (int)chart >= 0 && chart < DSDOC_N_CHARTS ? chart_names[chart] : "?";
+}
+
+/* Every chart has the size of its slot on the page, so the PNG and the
+ * PDF show the same layout. */
+static struct plot_figure *new_chart(int n_panels, const char *title, const char *xlabel,
+                                     char *err, size_t errlen)
+{
+    double w_mm = (page_w - 2 * margin_x) / PT_PER_MM, h_mm = chart_h / PT_PER_MM;
+    struct plot_figure *fig = plot_figure_new(n_panels, w_mm, h_mm, err, errlen);
+    if (fig && (plot_set_title(fig, title, err, errlen) != 0 ||
+                plot_set_xlabel(fig, xlabel, err, errlen) != 0)) {
+        plot_figure_free(fig);
+        return NULL;
+    }
+    return fig;
+}
+
+static struct plot_figure *finish(struct plot_figure *fig, int rc)
+{
+    if (rc == 0)
+        return fig;
+    plot_figure_free(fig);
+    return NULL;
+}
+
+/* p1 [bar] against Q [L/min] of a static curve. */
+static int add_pq_line(struct plot_figure *fig, const struct static_curve *c,
+                       const char *label, double *p_top, char *err, size_t errlen)
+{
+    double q[DATASHEET_N_CURVE], p[DATASHEET_N_CURVE];
+    size_t n = c->n < DATASHEET_N_CURVE ? c->n : DATASHEET_N_CURVE;
+    for (size_t i = 0; i < n; i++) {
+        q[i] = c->pts[i].Q * lpm_per_si;
+        p[i] = c->pts[i].p1 * bar_per_pa;
+        *p_top = fmax(*p_top, p[i]);
+    }
+    return plot_add_line(fig, 0, label, q, p, n, err, errlen);
+}
+
+static struct plot_figure *chart_pq(const struct datasheet *ds, char *err, size_t errlen)
+{
+    struct plot_figure *fig = new_chart(1, "Inlet pressure against flow, at each setting",
+                                        "Q [L/min]", err, errlen);
+    if (!fig)
+        return NULL;
+    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
+    double top = 0.0;
+    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
+        char label[64];
+        setting_label(ds, i, label, sizeof label);
+        rc = add_pq_line(fig, &ds->set[i].curve, label, &top, err, errlen);
+    }
+    /* Catalogue style: both axes from zero; a quarter on top for the legend. */
+    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * lpm_per_si));
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.25));
+    return finish(fig, rc);
+}
+
+static struct plot_figure *chart_minimum(const struct datasheet *ds, char *err,
+                                         size_t errlen)
+{
+    struct plot_figure *fig = new_chart(1, "Minimum settable pressure against flow",
+                                        "Q [L/min]", err, errlen);
+    if (!fig)
+        return NULL;
+    int rc = plot_set_ylabel(fig, 0, "p<sub>1, min</sub> [bar]", err, errlen);
+    double top = 0.0;
+    if (rc == 0)
+        rc = add_pq_line(fig, &ds->minimum, "pilot spring relaxed (x<sub>0</sub> = 0)", &top,
+                         err, errlen);
+    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * lpm_per_si));
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.15));
+    return finish(fig, rc);
+}
+
+/* One quantity of the cracking sweep against the setting, in bar. */
+static int add_sweep_line(struct plot_figure *fig, int panel, const struct datasheet *ds,
+                          const char *label, double (*value)(const struct datasheet_crack *),
+                          char *err, size_t errlen)
+{
+    double x[DATASHEET_N_SWEEP], y[DATASHEET_N_SWEEP];
+    for (int i = 0; i < DATASHEET_N_SWEEP; i++) {
+        x[i] = ds->sweep[i].p_setting * bar_per_pa;
+        y[i] = value(&ds->sweep[i]) * bar_per_pa;
+    }
+    return plot_add_line(fig, panel, label, x, y, DATASHEET_N_SWEEP, err, errlen);
+}
+
+static double pilot_crack(const struct datasheet_crack *c) { return c->p_crack_pilot; }
+static double main_crack(const struct datasheet_crack *c) { return c->p_crack_main; }
+static double rated(const struct datasheet_crack *c) { return c->p_rated; }
+static double override(const struct datasheet_crack *c) { return c->p_override; }
+static double main_over_pilot(const struct datasheet_crack *c)
+{
+    return c->p_crack_main - c->p_crack_pilot;
+}
+
+static struct plot_figure *chart_cracking(const struct datasheet *ds, char *err,
+                                          size_t errlen)
+{
+    struct plot_figure *fig =
+        new_chart(2, "Cracking pressures and pressure override against the setting",
+                  "setting (pilot cracking pressure) [bar]", err, errlen);
+    if (!fig)
+        return NULL;
+    char rated_label[96];
+    snprintf(rated_label, sizeof rated_label, "at the rated flow, %.4g L/min",
+             ds->Q_rated * lpm_per_si);
+    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
+    if (rc == 0)
+        rc = plot_set_ylabel(fig, 1, "Δp [bar]", err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 0, ds, "pilot cracks", pilot_crack, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 0, ds, "main stage cracks", main_crack, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 0, ds, rated_label, rated, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 1, ds, "override: at the rated flow minus pilot cracking",
+                            override, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 1, ds, "main cracking minus pilot cracking", main_over_pilot,
+                            err, errlen);
+    double top = 0.0, dp_top = 0.0;
+    for (int i = 0; i < DATASHEET_N_SWEEP; i++) {
+        top = fmax(top, ds->sweep[i].p_rated * bar_per_pa);
+        dp_top = fmax(dp_top, ds->sweep[i].p_override * bar_per_pa);
+    }
+    plot_set_xrange(fig, 0.0, round_up(ds->sweep[DATASHEET_N_SWEEP - 1].p_setting * bar_per_pa));
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.1));
+    plot_set_yrange(fig, 1, 0.0, round_up(dp_top * 1.6));
+    return finish(fig, rc);
+}
+
+/* The time the step chart shows: twice the longest settling time and three
+ * times the latest peak, so every rise and its ringing are in view; the
+ * whole run when no setting has either. */
+static double step_window(const struct datasheet *ds)
+{
+    double t_end = 0.0, wanted = 0.0;
+    for (int i = 0; i < ds->n_settings; i++) {
+        const struct trace *tr = &ds->set[i].step.sim.trace;
+        const struct metrics *m = &ds->set[i].step.metrics;
+        if (tr->n > 0)
+            t_end = fmax(t_end, tr->col[TR_T][tr->n - 1]);
+        if (isfinite(m->t_settle))
+            wanted = fmax(wanted, 2.0 * m->t_settle);
+        if (isfinite(m->t_peak))
+            wanted = fmax(wanted, 3.0 * m->t_peak);
+    }
+    if (wanted <= 0.0)
+        return t_end;
+    return fmin(t_end, round_up(wanted * ms_per_s) / ms_per_s);
+}
+
+static int add_step_line(struct plot_figure *fig, const struct trace *tr, double t_show,
+                         const char *label, char *err, size_t errlen)
+{
+    size_t n = 0;
+    while (n < tr->n && tr->col[TR_T][n] <= t_show * (1.0 + 1e-9))
+        n++;
+    double *t = malloc((n ? n : 1) * sizeof *t), *p = malloc((n ? n : 1) * sizeof *p);
+    int rc = -1;
+    if (t && p) {
+        for (size_t i = 0; i < n; i++) {
+            t[i] = tr->col[TR_T][i] * ms_per_s;
+            p[i] = tr->col[TR_P1][i] * bar_per_pa;
+        }
+        rc = plot_add_line(fig, 0, label, t, p, n, err, errlen);
+    } else {
+        fail(err, errlen, "out of memory");
+    }
+    free(t);
+    free(p);
+    return rc;
+}
+
+static struct plot_figure *chart_step(const struct datasheet *ds, char *err, size_t errlen)
+{
+    char title[128];
+    snprintf(title, sizeof title, "Step response: flow step 0 → %.4g L/min at t = 0",
+             ds->Q_rated * lpm_per_si);
+    struct plot_figure *fig = new_chart(1, title, "t [ms]", err, errlen);
+    if (!fig)
+        return NULL;
+    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
+    double t_show = step_window(ds), top = 0.0;
+    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
+        char label[64];
+        setting_label(ds, i, label, sizeof label);
+        rc = add_step_line(fig, &ds->set[i].step.sim.trace, t_show, label, err, errlen);
+        top = fmax(top, ds->set[i].step.metrics.p_peak * bar_per_pa);
+        top = fmax(top, ds->set[i].step.metrics.p_settled * bar_per_pa);
+    }
+    plot_set_xrange(fig, 0.0, t_show * ms_per_s);
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.12));
+    return finish(fig, rc);
+}
+
+/* Lowest ζ on the chart, for the extent of the chatter band. */
+static double lowest_zeta(const struct datasheet *ds, int *i_min, int *k_min)
+{
+    double lo = INFINITY;
+    for (int i = 0; i < ds->n_settings; i++)
+        for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+            if (ds->set[i].stab[k].zeta < lo) {
+                lo = ds->set[i].stab[k].zeta;
+                *i_min = i;
+                *k_min = k;
+            }
+    return lo;
+}
+
+static double highest_zeta(const struct datasheet *ds)
+{
+    double hi = -INFINITY;
+    for (int i = 0; i < ds->n_settings; i++)
+        for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+            if (isfinite(ds->set[i].stab[k].zeta))
+                hi = fmax(hi, ds->set[i].stab[k].zeta);
+    return hi;
+}
+
+/* The point of setting i that a chatter label points at: the chattering
+ * flow nearest to slot (j + 1) / (m + 1) of the axis, so that m labels
+ * spread along it; -1 when the setting never chatters. */
+static int chatter_point(const struct datasheet *ds, int i, int j, int m)
+{
+    int want = (j + 1) * DATASHEET_N_FLOWS / (m + 1), best = -1;
+    for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+        if (ds->set[i].stab[k].chatter && (best < 0 || abs(k - want) < abs(best - want)))
+            best = k;
+    return best;
+}
+
+/* "chatter, 250 bar" in the lower part of the band, with an arrow to each
+ * setting's line where it chatters. The offset is in mm: the data height
+ * is turned into mm with the panel's approximate height. */
+static int mark_chatter(struct plot_figure *fig, const struct datasheet *ds, double band_lo,
+                        double top, char *err, size_t errlen)
+{
+    int m = 0;
+    for (int i = 0; i < ds->n_settings; i++)
+        m += chatter_point(ds, i, 0, 1) >= 0;
+    double panel_mm = 0.72 * chart_h / PT_PER_MM, mm_per_zeta = panel_mm / (top - band_lo);
+    for (int i = 0, j = 0; i < ds->n_settings; i++) {
+        int k = chatter_point(ds, i, j, m);
+        if (k < 0)
+            continue;
+        double zeta = ds->set[i].stab[k].zeta;
+        zeta = isfinite(zeta) ? zeta : 0.0;
+        char text[96];
+        snprintf(text, sizeof text, "chatter, %.0f bar", ds->set[i].p_setting * bar_per_pa);
+        double dy_mm = (0.6 * band_lo - zeta) * mm_per_zeta;
+        if (plot_add_arrow(fig, 0, ds->flows[k] * lpm_per_si, zeta, 6.0, dy_mm, text, err,
+                           errlen) != 0)
+            return -1;
+        j++;
+    }
+    return 0;
+}
+
+static struct plot_figure *chart_stability(const struct datasheet *ds, char *err,
+                                           size_t errlen)
+{
+    struct plot_figure *fig = new_chart(1, "Damping ratio of the least-damped mode "
+                                           "(linearised at each steady state)",
+                                        "Q [L/min]", err, errlen);
+    if (!fig)
+        return NULL;
+    int i_min = 0, k_min = 0, rc = plot_set_ylabel(fig, 0, "ζ [–]", err, errlen);
+    double lo = lowest_zeta(ds, &i_min, &k_min);
+    double band_lo = -0.1;
+    if (isfinite(lo) && lo < -0.05)
+        band_lo = -round_up(-1.3 * lo);
+    if (rc == 0)
+        rc = plot_add_hband(fig, 0, "ζ ≤ 0: chatter", band_lo, 0.0, err, errlen);
+    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
+        double q[DATASHEET_N_FLOWS], z[DATASHEET_N_FLOWS];
+        for (int k = 0; k < DATASHEET_N_FLOWS; k++) {
+            q[k] = ds->flows[k] * lpm_per_si;
+            z[k] = ds->set[i].stab[k].zeta;
+        }
+        char label[64];
+        setting_label(ds, i, label, sizeof label);
+        rc = plot_add_line(fig, 0, label, q, z, DATASHEET_N_FLOWS, err, errlen);
+    }
+    /* Head room above the lines for the legend of every setting. */
+    double top = round_up(fmax(highest_zeta(ds), 0.05) * 1.6);
+    if (rc == 0)
+        rc = mark_chatter(fig, ds, band_lo, top, err, errlen);
+    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * lpm_per_si));
+    plot_set_yrange(fig, 0, band_lo, top);
+    return finish(fig, rc);
+}
+
+struct plot_figure *dsdoc_chart(const struct datasheet *ds, enum dsdoc_chart chart,
+                                char *err, size_t errlen)
+{
+    if (ds->n_settings < 1) {
+        fail(err, errlen, "datasheet: no settings");
+        return NULL;
+    }
+    switch (chart) {
+    case DSDOC_PQ: return chart_pq(ds, err, errlen);
+    case DSDOC_CRACKING: return chart_cracking(ds, err, errlen);
+    case DSDOC_MINIMUM: return chart_minimum(ds, err, errlen);
+    case DSDOC_STEP: return chart_step(ds, err, errlen);
+    case DSDOC_STABILITY: return chart_stability(ds, err, errlen);
+    default: break;
+    }
+    fail(err, errlen, "datasheet: no chart %d", (int)chart);
+    return NULL;
+}
+
+/* ---- Page text ------------------------------------------------------------------ */
+
+struct doc {
+    cairo_t *cr;
+    PangoFontMap *fonts;
+    PangoContext *pango;
+    const struct case_def *cd;
+    const struct datasheet *ds;
+    int page, n_pages;
+};
+
+static const char font_family[] = "DejaVu Sans";
+static const double font_body = 8.5, font_small = 7.5, font_head = 9.5, font_title = 15.0;
+static const double rule_grey = 0.55, text_x1 = 595.276 - 42.0;
+
+/* Fixed font options and 72 dpi, as plot.c, so the PDF repeats byte for byte. */
+static PangoContext *make_pango(PangoFontMap *fonts, cairo_t *cr)
+{
+    PangoContext *pango = pango_font_map_create_context(fonts);
+    cairo_font_options_t *opts = cairo_font_options_create();
+    cairo_font_options_set_antialias(opts, CAIRO_ANTIALIAS_GRAY);
+    cairo_font_options_set_hint_style(opts, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(opts, CAIRO_HINT_METRICS_OFF);
+    pango_cairo_context_set_font_options(pango, opts);
+    cairo_font_options_destroy(opts);
+    pango_cairo_context_set_resolution(pango, 72.0);
+    pango_cairo_update_context(cr, pango);
+    return pango;
+}
+
+struct text_style {
+    double size;
+    int bold;
+    PangoAlignment align;
+    double grey; /* 0 black */
+};
+
+static PangoLayout *make_layout(struct doc *d, const struct text_style *ts, double width,
+                                const char *markup)
+{
+    PangoLayout *layout = pango_layout_new(d->pango);
+    PangoFontDescription *font = pango_font_description_new();
+    pango_font_description_set_family(font, font_family);
+    pango_font_description_set_size(font, (gint)lround(ts->size * PANGO_SCALE));
+    pango_font_description_set_weight(font, ts->bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
+    pango_layout_set_font_description(layout, font);
+    pango_font_description_free(font);
+    if (width > 0) {
+        pango_layout_set_width(layout, (int)floor(width * PANGO_SCALE));
+        pango_layout_set_wrap(layout, PANGO_WRAP_WORD);
+    }
+    pango_layout_set_alignment(layout, ts->align);
+    /* Bad markup is shown as plain text rather than dropped. */
+    if (pango_parse_markup(markup, -1, 0, NULL, NULL, NULL, NULL))
+        pango_layout_set_markup(layout, markup, -1);
+    else
+        pango_layout_set_text(layout, markup, -1);
+    return layout;
+}
+
+/* Draws markup with its top left at (x, y), wrapped to width; returns the
+ * height it took. */
+static double text_at(struct doc *d, double x, double y, double width,
+                      const struct text_style *ts, const char *markup)
+{
+    PangoLayout *layout = make_layout(d, ts, width, markup);
+    PangoRectangle logical;
+    pango_layout_get_extents(layout, NULL, &logical);
+    cairo_set_source_rgb(d->cr, ts->grey, ts->grey, ts->grey);
+    cairo_move_to(d->cr, x, y);
+    pango_cairo_show_layout(d->cr, layout);
+    g_object_unref(layout);
+    return (double)logical.height / PANGO_SCALE;
+}
+
+static void hrule(struct doc *d, double y, double width_pt, double grey)
+{
+    cairo_set_source_rgb(d->cr, grey, grey, grey);
+    cairo_set_line_width(d->cr, width_pt);
+    cairo_move_to(d->cr, margin_x, y);
+    cairo_line_to(d->cr, text_x1, y);
+    cairo_stroke(d->cr);
+}
+
+/* Valve name and page number above a rule; the source and date below. */
+static double page_header(struct doc *d)
+{
+    char left[512], right[64], foot[1600], date[32];
+    char *name = g_markup_escape_text(d->cd->name, -1);
+    snprintf(left, sizeof left, "<b>%s pressure relief valve</b>  ·  %s",
+             d->cd->params.valve.variant == VARIANT_DIRECT ? "Direct-acting" : "Pilot-operated",
+             name);
+    g_free(name);
+    snprintf(right, sizeof right, "page %d of %d", d->page, d->n_pages);
+    struct text_style head = {font_head, 0, PANGO_ALIGN_LEFT, 0};
+    struct text_style head_r = {font_head, 0, PANGO_ALIGN_RIGHT, 0};
+    double w = text_x1 - margin_x;
+    text_at(d, margin_x, margin_top - 14, w, &head, left);
+    text_at(d, margin_x, margin_top - 14, w, &head_r, right);
+    hrule(d, margin_top + 2, 0.8, 0);
+    plot_source_date(date, sizeof date);
+    date[10] = '\0';
+    char *path = g_markup_escape_text(d->cd->path, -1);
+    snprintf(foot, sizeof foot, "Computed by prvsim from %s, %s. Model: ../shared/model.md "
+             "(the paper's eq. 1.1–1.17).", path, date);
+    g_free(path);
+    struct text_style small = {font_small, 0, PANGO_ALIGN_LEFT, rule_grey};
+    hrule(d, page_h - margin_bottom + 4, 0.4, rule_grey);
+    text_at(d, margin_x, page_h - margin_bottom + 7, w, &small, foot);
+    return margin_top + 12;
+}
+
+/* ---- Tables --------------------------------------------------------------------- */
+
+#define TABLE_MAX_COLS 10
+#define TABLE_MAX_ROWS 64
+#define CELL_LEN 160
+
+struct table {
+    int n_cols, n_rows;
+    const char *head[TABLE_MAX_COLS];
+    double width[TABLE_MAX_COLS];   /* pt */
+    PangoAlignment align[TABLE_MAX_COLS];
+    char cell[TABLE_MAX_ROWS][TABLE_MAX_COLS][CELL_LEN];
+    double size;                    /* font, pt */
+};
+
+static double table_row(struct doc *d, const struct table *t, double y, const char *const *cells,
+                        int bold)
+{
+    double x = margin_x, h = 0;
+    struct text_style ts = {t->size, bold, PANGO_ALIGN_LEFT, 0};
+    for (int c = 0; c < t->n_cols; c++) {
+        ts.align = t->align[c];
+        h = fmax(h, text_at(d, x + 2, y, t->width[c] - 4, &ts, cells[c]));
+        x += t->width[c];
+    }
+    return h;
+}
+
+/* Header row above a rule, then the rows with light rules; returns the
+ * height. */
+static double table_draw(struct doc *d, const struct table *t, double y)
+{
+    double y0 = y;
+    hrule(d, y, 0.8, 0);
+    y += 2.5 + table_row(d, t, y + 2.5, t->head, 1) + 2.5;
+    hrule(d, y, 0.5, 0);
+    for (int r = 0; r < t->n_rows; r++) {
+        const char *cells[TABLE_MAX_COLS];
+        for (int c = 0; c < t->n_cols; c++)
+            cells[c] = t->cell[r][c];
+        y += 1.8 + table_row(d, t, y + 1.8, cells, 0) + 1.8;
+        hrule(d, y, r + 1 == t->n_rows ? 0.8 : 0.25, r + 1 == t->n_rows ? 0 : 0.75);
+    }
+    return y - y0;
+}
+
+static void table_set(struct table *t, int c, const char *head, double width,
+                      PangoAlignment align)
+{
+    t->head[c] = head;
+    t->width[c] = width;
+    t->align[c] = align;
+    if (c + 1 > t->n_cols)
+        t->n_cols = c + 1;
+}
+
+/* A number, or an en dash for a measure that does not exist (NAN). */
+static void cell_num(char *cell, double v, const char *fmt)
+{
+    if (isfinite(v))
+        snprintf(cell, CELL_LEN, fmt, v);
+    else
+        snprintf(cell, CELL_LEN, "–");
+}
+
+/* ---- Front page ------------------------------------------------------------------ */
+
+/* Parameter names as symbols: "d_m" → d<sub>m</sub>, "V1" → V<sub>1</sub>,
+ * "rho" → ρ. */
+static void symbol_markup(const char *name, char *out, size_t len)
+{
+    static const struct { const char *name, *symbol; } named[] = {
+        {"rho", "ρ"}, {"beta", "β"}, {"nu", "ν"}, {"phi", "φ"}, {"theta", "θ"},
+        {"Cd", "C<sub>d</sub>"}, {"sc_area_ratio", "A<sub>sc</sub>/A<sub>m</sub>"},
+        {"x0_max", "x<sub>0,max</sub>"}, {"y0", "y<sub>0</sub>"}, {"x0", "x<sub>0</sub>"},
+    };
+    for (size_t i = 0; i < sizeof named / sizeof named[0]; i++)
+        if (strcmp(name, named[i].name) == 0) {
+            snprintf(out, len, "%s", named[i].symbol);
+            return;
+        }
+    const char *underscore = strchr(name, '_');
+    if (underscore)
+        snprintf(out, len, "%.*s<sub>%s</sub>", (int)(underscore - name), name, underscore + 1);
+    else if (name[0] == 'V' && name[1])
+        snprintf(out, len, "V<sub>%s</sub>", name + 1);
+    else
+        snprintf(out, len, "%s", name);
+}
+
+/* Units as printed: "N.s/m" → N·s/m, "kg/m3" → kg/m³, "cm3" → cm³. */
+static const char *unit_markup(const char *unit)
+{
+    if (!unit)
+        return "–";
+    if (strcmp(unit, "N.s/m") == 0)
+        return "N·s/m";
+    if (strcmp(unit, "kg/m3") == 0)
+        return "kg/m³";
+    if (strcmp(unit, "cm3") == 0)
+        return "cm³";
+    if (strcmp(unit, "deg") == 0)
+        return "°";
+    return unit;
+}
+
+/* The sections of a valve, and within them the parameters its variant has:
+ * no spool chamber without a spool, no main stage when direct-acting. */
+static int shown_on_front(const struct param_def *d, int variant)
+{
+    static const char *const sections[] = {"valve", "fluid", "main", "pilot",
+                                           "spool", "orifices", "volumes"};
+    int in_valve = 0;
+    for (size_t i = 0; i < sizeof sections / sizeof sections[0]; i++)
+        in_valve |= strcmp(d->section, sections[i]) == 0;
+    if (!in_valve)
+        return 0;
+    int spool_part = !strcmp(d->section, "spool") || !strcmp(d->name, "Vdc");
+    if (variant != VARIANT_TWO_STAGE && spool_part)
+        return 0;
+    int main_part = !strcmp(d->section, "main") || !strcmp(d->section, "orifices") ||
+                    !strcmp(d->name, "V2") || !strcmp(d->name, "Vsc") ||
+                    !strcmp(d->name, "V3");
+    return variant != VARIANT_DIRECT || !main_part;
+}
+
+static void param_row(const struct case_def *cd, const struct param_def *d, size_t index,
+                      const char *section_shown, char row[][CELL_LEN])
+{
+    snprintf(row[0], CELL_LEN, "%s", section_shown);
+    symbol_markup(d->name, row[1], CELL_LEN);
+    char *desc = g_markup_escape_text(d->desc, -1);
+    snprintf(row[2], CELL_LEN, "%s", desc);
+    g_free(desc);
+    double si = param_get(&cd->params, d);
+    if (d->kind == UK_CHOICE)
+        param_choice_word(d, (int)si, row[3], CELL_LEN);
+    else
+        snprintf(row[3], CELL_LEN, "%.4g", param_display(d, si));
+    snprintf(row[4], CELL_LEN, "%s", unit_markup(d->unit));
+    int fitted = index < sizeof cd->calibrated && cd->calibrated[index];
+    snprintf(row[5], CELL_LEN, "%s%s", d->source, fitted ? ", calibrated" : "");
+}
+
+static double parameter_table(struct doc *d, double y)
+{
+    struct table *t = calloc(1, sizeof *t);
+    if (!t)
+        return 0;
+    t->size = font_small;
+    double w = text_x1 - margin_x;
+    table_set(t, 0, "section", 52, PANGO_ALIGN_LEFT);
+    table_set(t, 1, "symbol", 54, PANGO_ALIGN_LEFT);
+    table_set(t, 2, "parameter", w - 52 - 54 - 58 - 42 - 52, PANGO_ALIGN_LEFT);
+    table_set(t, 3, "value", 58, PANGO_ALIGN_RIGHT);
+    table_set(t, 4, "unit", 42, PANGO_ALIGN_LEFT);
+    table_set(t, 5, "source", 52, PANGO_ALIGN_LEFT);
+    size_t n;
+    const struct param_def *defs = param_table(&n);
+    const char *last_section = "";
+    for (size_t i = 0; i < n && t->n_rows < TABLE_MAX_ROWS; i++) {
+        if (!shown_on_front(&defs[i], d->cd->params.valve.variant))
+            continue;
+        int new_section = strcmp(defs[i].section, last_section) != 0;
+        last_section = defs[i].section;
+        param_row(d->cd, &defs[i], i, new_section ? defs[i].section : "", t->cell[t->n_rows++]);
+    }
+    double h = table_draw(d, t, y);
+    free(t);
+    struct text_style note = {font_small, 0, PANGO_ALIGN_LEFT, 0.3};
+    h += 3 + text_at(d, margin_x, y + h + 3, w, &note,
+                     "Sources: T1 = the paper's Table 1, S = its text, A = assumed here, "
+                     "calibrated = fitted by prv calibrate within a plausible range.");
+    return h;
+}
+
+/* "50, 100, 150 bar" */
+static void settings_text(const struct datasheet *ds, char *buf, size_t len)
+{
+    size_t at = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < ds->n_settings && at < len; i++)
+        at += (size_t)snprintf(buf + at, len - at, "%s%.4g", i ? ", " : "",
+                               ds->set[i].p_setting * bar_per_pa);
+    if (at < len)
+        snprintf(buf + at, len - at, " bar");
+}
+
+static double ratings_block(struct doc *d, double y)
+{
+    const struct case_params *cp = &d->cd->params;
+    struct valve_model vm;
+    valve_init(&vm, &cp->valve, 0.0, cp->solver.dp_t);
+    static const char *const types[] = {
+        [VARIANT_TWO_STAGE] = "pilot-operated (two-stage): poppet main stage, pilot poppet "
+                              "with damping spool",
+        [VARIANT_NO_SPOOL] = "pilot-operated (two-stage): poppet main stage, pilot poppet "
+                             "without damping spool",
+        [VARIANT_DIRECT] = "direct-acting (single stage)",
+    };
+    char settings[256], text[2048];
+    settings_text(d->ds, settings, sizeof settings);
+    snprintf(text, sizeof text,
+             "<b>Type</b>  %s\n"
+             "<b>Settings</b>  %s: the pilot cracking pressure, set by the pilot spring "
+             "precompression x<sub>0</sub> = p<sub>crack</sub> A<sub>p</sub> / k<sub>p</sub>\n"
+             "<b>Rated flow</b>  Q<sub>rated</sub> = %.4g L/min     <b>Maximum setting</b>  "
+             "p<sub>max</sub> = %.4g bar     <b>Pilot spring range</b>  x<sub>0</sub> ≤ %.4g mm "
+             "(settings up to %.0f bar)",
+             types[cp->valve.variant], settings, d->ds->Q_rated * lpm_per_si, d->ds->p_max * bar_per_pa,
+             cp->valve.x0_max * 1e3, cp->valve.x0_max * cp->valve.k_p / vm.A_p * bar_per_pa);
+    struct text_style body = {font_body, 0, PANGO_ALIGN_LEFT, 0};
+    return text_at(d, margin_x, y, text_x1 - margin_x, &body, text);
+}
+
+/* The oil named from its viscosity grade when it is the ISO VG 32 of
+ * model.md. */
+static void oil_text(const struct valve_params *p, char *buf, size_t len)
+{
+    double cst = p->nu * 1e6;
+    snprintf(buf, len, "hydraulic oil%s, ν = %.3g cSt, ρ = %.4g kg/m³, bulk modulus "
+             "β = %.4g MPa", fabs(cst - 32.0) < 0.05 ? " ISO VG 32 near 40 °C" : "", cst,
+             p->rho, p->beta * 1e-6);
+}
+
+/* The chambers the variant has (model.md "Topology", "Valve variants"). */
+static void volumes_text(const struct valve_params *p, char *buf, size_t len)
+{
+    int at = snprintf(buf, len, "V<sub>1</sub> = %.3g L", p->V1 * 1e3);
+    if (p->variant != VARIANT_DIRECT && at > 0 && (size_t)at < len)
+        at += snprintf(buf + at, len - (size_t)at, ", V<sub>2</sub> = %.3g cm³, V<sub>sc</sub> "
+                       "= %.4g cm³, V<sub>3</sub> = %.4g cm³", p->V2 * 1e6, p->Vsc * 1e6,
+                       p->V3 * 1e6);
+    if (p->variant == VARIANT_TWO_STAGE && at > 0 && (size_t)at < len)
+        snprintf(buf + at, len - (size_t)at, ", V<sub>dc</sub> = %.3g cm³", p->Vdc * 1e6);
+}
+
+/* Each assumption of the paper (section 2, a–g) with the values it fixes. */
+static double assumptions_block(struct doc *d, double y)
+{
+    const struct valve_params *p = &d->cd->params.valve;
+    char oil[256], volumes[256], text[4096];
+    oil_text(p, oil, sizeof oil);
+    volumes_text(p, volumes, sizeof volumes);
+    snprintf(text, sizeof text,
+             "<b>Conditions</b>  %s; outlet and pilot drain at 0 bar; %.3g L of oil in "
+             "front of the valve (V<sub>1</sub>).\n"
+             "<b>Assumptions of the model</b> (the paper, section 2, as read in model.md)\n"
+             "a) constant supply: each static point is a steady state at a constant flow; "
+             "the step response is the pump flow stepping from 0 to %.4g L/min at t = 0\n"
+             "b) constant fluid properties: ν = %.3g cSt, ρ = %.4g kg/m³, β = %.4g MPa, "
+             "independent of pressure and temperature\n"
+             "c) constant discharge coefficient: C<sub>d</sub> = %.3g at both seats and "
+             "every opening\n"
+             "d) constant chamber volumes: %s; the poppets' motion enters only as the "
+             "displacement flows A ẏ and A ẋ\n"
+             "e) no Coulomb friction: viscous damping only, b<sub>m</sub> = %.4g N·s/m, "
+             "b<sub>p</sub> = %.4g N·s/m\n"
+             "f) linear springs: main k<sub>m</sub> = %.4g N/mm with y<sub>0</sub> = %.3g mm "
+             "precompression, pilot k<sub>p</sub> = %.4g N/mm\n"
+             "g) zero outlet pressure: every pressure is gauge against the tank port",
+             oil, p->V1 * 1e3, d->ds->Q_rated * lpm_per_si, p->nu * 1e6, p->rho,
+             p->beta * 1e-6, p->Cd, volumes, p->b_m, p->b_p, p->k_m * 1e-3, p->y0 * 1e3,
+             p->k_p * 1e-3);
+    struct text_style body = {font_body, 0, PANGO_ALIGN_LEFT, 0};
+    return text_at(d, margin_x, y, text_x1 - margin_x, &body, text);
+}
+
+static int front_page(struct doc *d)
+{
+    double y = page_header(d);
+    char title[512];
+    struct text_style big = {font_title, 1, PANGO_ALIGN_LEFT, 0};
+    char *name = g_markup_escape_text(d->cd->name, -1);
+    snprintf(title, sizeof title, "Datasheet: %s", name);
+    g_free(name);
+    y += 4 + text_at(d, margin_x, y + 4, text_x1 - margin_x, &big, title);
+    struct text_style sub = {font_body, 0, PANGO_ALIGN_LEFT, 0.3};
+    y += 2 + text_at(d, margin_x, y + 2, text_x1 - margin_x, &sub,
+                     "Static characteristics, step responses and stability from the "
+                     "compound relief valve model; every value below is the valve file's.");
+    y += 10 + ratings_block(d, y + 10);
+    y += 8 + assumptions_block(d, y + 8);
+    y += 10;
+    parameter_table(d, y);
+    return 0;
+}
+
+/* ---- Chart pages ------------------------------------------------------------------ */
+
+static int draw_chart(struct doc *d, const struct datasheet *ds, enum dsdoc_chart chart,
+                      double y, char *err, size_t errlen)
+{
+    struct plot_figure *fig = dsdoc_chart(ds, chart, err, errlen);
+    if (!fig)
+        return -1;
+    int rc = plot_draw(fig, d->cr, margin_x, y, text_x1 - margin_x, chart_h, err, errlen);
+    plot_figure_free(fig);
+    return rc;
+}
+
+static double note(struct doc *d, double y, const char *markup)
+{
+    struct text_style ts = {font_small, 0, PANGO_ALIGN_LEFT, 0.25};
+    return text_at(d, margin_x, y, text_x1 - margin_x, &ts, markup);
+}
+
+static int static_page(struct doc *d, char *err, size_t errlen)
+{
+    double y = page_header(d);
+    if (draw_chart(d, d->ds, DSDOC_PQ, y, err, errlen) != 0)
+        return -1;
+    y += chart_h + 4;
+    y += note(d, y, "Steady states from zero flow (pilot cracking) to the rated flow. The "
+                    "steep start is the pilot stage alone; the main stage takes over where "
+                    "the line bends.") + 10;
+    if (draw_chart(d, d->ds, DSDOC_MINIMUM, y, err, errlen) != 0)
+        return -1;
+    y += chart_h + 4;
+    note(d, y, "The lowest inlet pressure the valve holds at each flow: the pilot spring "
+               "fully relaxed (x<sub>0</sub> = 0), so only the main spring and the pilot "
+               "line's pressure drop hold the main poppet.");
+    return 0;
+}
+
+static double static_table(struct doc *d, double y)
+{
+    struct table *t = calloc(1, sizeof *t);
+    if (!t)
+        return 0;
+    const struct datasheet *ds = d->ds;
+    t->size = font_body;
+    const char *heads[] = {"setting [bar]", "x<sub>0</sub> [mm]", "pilot cracks [bar]",
+                           "main cracks [bar]", "main cracks at [L/min]",
+                           "p<sub>1</sub> at Q<sub>rated</sub> [bar]", "override [bar]"};
+    double w = (text_x1 - margin_x) / 7;
+    for (int c = 0; c < 7; c++)
+        table_set(t, c, heads[c], w, PANGO_ALIGN_RIGHT);
+    for (int i = 0; i < ds->n_settings; i++) {
+        const struct static_curve *c = &ds->set[i].curve;
+        char (*row)[CELL_LEN] = t->cell[t->n_rows++];
+        cell_num(row[0], ds->set[i].p_setting * bar_per_pa, "%.4g");
+        cell_num(row[1], ds->set[i].x0 * 1e3, "%.2f");
+        cell_num(row[2], c->p_crack_pilot * bar_per_pa, "%.1f");
+        cell_num(row[3], c->p_crack_main * bar_per_pa, "%.1f");
+        cell_num(row[4], c->Q_crack_main * lpm_per_si, "%.2f");
+        cell_num(row[5], c->p_rated * bar_per_pa, "%.1f");
+        cell_num(row[6], c->p_override * bar_per_pa, "%.1f");
+    }
+    double h = table_draw(d, t, y);
+    free(t);
+    return h;
+}
+
+static int cracking_page(struct doc *d, char *err, size_t errlen)
+{
+    double y = page_header(d);
+    if (draw_chart(d, d->ds, DSDOC_CRACKING, y, err, errlen) != 0)
+        return -1;
+    y += chart_h + 10;
+    y += static_table(d, y) + 4;
+    char text[512];
+    snprintf(text, sizeof text,
+             "The pilot cracks at its setting, at zero flow. The main stage cracks when the "
+             "pilot flow's pressure drop across orifice 7 overcomes the main spring "
+             "(k<sub>m</sub> y<sub>0</sub> / A<sub>m</sub>). Pressure override: inlet "
+             "pressure at the rated flow (%.4g L/min) minus the pilot cracking pressure.",
+             d->ds->Q_rated * lpm_per_si);
+    note(d, y, text);
+    return 0;
+}
+
+static double metrics_table(struct doc *d, double y)
+{
+    struct table *t = calloc(1, sizeof *t);
+    if (!t)
+        return 0;
+    const struct datasheet *ds = d->ds;
+    t->size = font_body;
+    const char *heads[] = {"setting [bar]", "P<sub>o</sub> [bar]", "P<sub>1</sub> [bar]",
+                           "P<sub>1</sub> [%]", "T<sub>1</sub> [ms]", "T<sub>d</sub> [ms]",
+                           "r<sub>d</sub>", "ζ", "T<sub>s</sub> [ms]", "ζ<sub>lin</sub>"};
+    double w = (text_x1 - margin_x) / 10;
+    for (int c = 0; c < 10; c++)
+        table_set(t, c, heads[c], w, PANGO_ALIGN_RIGHT);
+    for (int i = 0; i < ds->n_settings; i++) {
+        const struct metrics *m = &ds->set[i].step.metrics;
+        char (*row)[CELL_LEN] = t->cell[t->n_rows++];
+        cell_num(row[0], ds->set[i].p_setting * bar_per_pa, "%.4g");
+        cell_num(row[1], m->p_increment * bar_per_pa, "%.1f");
+        cell_num(row[2], m->overshoot * bar_per_pa, "%.2f");
+        cell_num(row[3], m->overshoot_pct, "%.1f");
+        cell_num(row[4], m->t_peak * ms_per_s, "%.1f");
+        cell_num(row[5], m->period * ms_per_s, "%.1f");
+        cell_num(row[6], m->amplitude_ratio, "%.3f");
+        cell_num(row[7], m->zeta, "%.3f");
+        cell_num(row[8], m->t_settle * ms_per_s, "%.1f");
+        cell_num(row[9], ds->set[i].stab[DATASHEET_N_FLOWS - 1].zeta, "%.3f");
+    }
+    double h = table_draw(d, t, y);
+    free(t);
+    return h;
+}
+
+static int step_page(struct doc *d, char *err, size_t errlen)
+{
+    double y = page_header(d);
+    if (draw_chart(d, d->ds, DSDOC_STEP, y, err, errlen) != 0)
+        return -1;
+    y += chart_h + 10;
+    y += metrics_table(d, y) + 4;
+    note(d, y, "Measures of the step response (the paper's Fig. 7), read from p<sub>1</sub>: "
+               "P<sub>o</sub> pressure increment (settled minus initial), P<sub>1</sub> "
+               "overshoot above the settled pressure, T<sub>1</sub> peak time, T<sub>d</sub> "
+               "period of the damped vibration, r<sub>d</sub> ratio of successive overshoots, "
+               "ζ from their logarithmic decrement; T<sub>s</sub> settling time, the last time "
+               "the main opening y is outside ±2 % of its step. ζ<sub>lin</sub>: damping ratio "
+               "of the least-damped mode of the model linearised at the rated flow. A "
+               "dash: the measure does not exist (no second peak, or not settled by the end "
+               "of the run).");
+    return 0;
+}
+
+/* Least-damped point of one setting over the flows of the map. */
+static int least_damped(const struct datasheet_setting *set)
+{
+    int k_lo = 0;
+    for (int k = 1; k < DATASHEET_N_FLOWS; k++)
+        if (set->stab[k].zeta < set->stab[k_lo].zeta || isnan(set->stab[k_lo].zeta))
+            k_lo = k;
+    return k_lo;
+}
+
+static void chatter_range(const struct datasheet *ds, const struct datasheet_setting *set,
+                          char *cell)
+{
+    int first = -1, last = -1;
+    for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+        if (set->stab[k].chatter) {
+            if (first < 0)
+                first = k;
+            last = k;
+        }
+    if (first < 0)
+        snprintf(cell, CELL_LEN, "stable");
+    else
+        snprintf(cell, CELL_LEN, "<b>chatter</b> %.3g–%.3g L/min",
+                 ds->flows[first] * lpm_per_si, ds->flows[last] * lpm_per_si);
+}
+
+static double stability_table(struct doc *d, double y)
+{
+    struct table *t = calloc(1, sizeof *t);
+    if (!t)
+        return 0;
+    const struct datasheet *ds = d->ds;
+    t->size = font_body;
+    double w = text_x1 - margin_x;
+    table_set(t, 0, "setting [bar]", 0.15 * w, PANGO_ALIGN_RIGHT);
+    table_set(t, 1, "lowest ζ", 0.13 * w, PANGO_ALIGN_RIGHT);
+    table_set(t, 2, "at Q [L/min]", 0.15 * w, PANGO_ALIGN_RIGHT);
+    table_set(t, 3, "frequency [Hz]", 0.17 * w, PANGO_ALIGN_RIGHT);
+    table_set(t, 4, "verdict", 0.40 * w, PANGO_ALIGN_LEFT);
+    for (int i = 0; i < ds->n_settings; i++) {
+        const struct datasheet_setting *set = &ds->set[i];
+        int k = least_damped(set);
+        char (*row)[CELL_LEN] = t->cell[t->n_rows++];
+        cell_num(row[0], set->p_setting * bar_per_pa, "%.4g");
+        cell_num(row[1], set->stab[k].zeta, "%.3f");
+        cell_num(row[2], ds->flows[k] * lpm_per_si, "%.3g");
+        cell_num(row[3], set->stab[k].freq, "%.0f");
+        chatter_range(ds, set, row[4]);
+    }
+    double h = table_draw(d, t, y);
+    free(t);
+    return h;
+}
+
+static int stability_page(struct doc *d, char *err, size_t errlen)
+{
+    double y = page_header(d);
+    if (draw_chart(d, d->ds, DSDOC_STABILITY, y, err, errlen) != 0)
+        return -1;
+    y += chart_h + 10;
+    y += stability_table(d, y) + 4;
+    note(d, y, "At each steady state the model is linearised with its analytic Jacobian, "
+               "open poppets free; the eigenvalues λ of the active states give each mode's "
+               "damping ratio ζ = −Re λ / |λ|. The line is the least-damped oscillatory "
+               "mode. Where ζ ≤ 0 (or a real eigenvalue is positive) a small disturbance "
+               "grows: the valve chatters at that flow instead of settling.");
+    return 0;
+}
+
+/* ---- The document ------------------------------------------------------------------ */
+
+typedef int (*page_fn)(struct doc *d, char *err, size_t errlen);
+
+static int front(struct doc *d, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    return front_page(d);
+}
+
+static const page_fn pages[] = {front, static_page, cracking_page, step_page, stability_page};
+enum { N_PAGES = sizeof pages / sizeof pages[0] };
+
+static cairo_status_t write_stream(void *closure, const unsigned char *data,
+                                   unsigned int length)
+{
+    return fwrite(data, 1, length, closure) == length ? CAIRO_STATUS_SUCCESS
+                                                      : CAIRO_STATUS_WRITE_ERROR;
+}
+
+static void set_metadata(cairo_surface_t *pdf, const struct case_def *cd)
+{
+    char date[32], title[512];
+    plot_source_date(date, sizeof date);
+    snprintf(title, sizeof title, "Datasheet: %s", cd->name);
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_MOD_DATE, date);
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "prvsim");
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_TITLE, title);
+}
+
+static int draw_pages(cairo_surface_t *pdf, const struct case_def *cd,
+                      const struct datasheet *ds, char *err, size_t errlen)
+{
+    struct doc d = {cairo_create(pdf), pango_cairo_font_map_new(), NULL, cd, ds, 0, N_PAGES};
+    d.pango = make_pango(d.fonts, d.cr);
+    int rc = 0;
+    for (int i = 0; i < N_PAGES && rc == 0; i++) {
+        d.page = i + 1;
+        rc = pages[i](&d, err, errlen);
+        cairo_show_page(d.cr);
+    }
+    if (rc == 0 && cairo_status(d.cr) != CAIRO_STATUS_SUCCESS)
+        rc = fail(err, errlen, "PDF: %s", cairo_status_to_string(cairo_status(d.cr)));
+    g_object_unref(d.pango);
+    g_object_unref(d.fonts);
+    cairo_destroy(d.cr);
+    return rc;
+}
+
+int dsdoc_write_pdf(const char *path, const struct case_def *cd, const struct datasheet *ds,
+                    int *n_pages, char *err, size_t errlen)
+{
+    struct atomic_file af;
+    if (atomic_open(&af, path) != 0)
+        return fail(err, errlen, "%s: %s", path, strerror(errno));
+    cairo_surface_t *pdf = cairo_pdf_surface_create_for_stream(write_stream, af.fp, page_w,
+                                                               page_h);
+    int rc = 0;
+    if (cairo_surface_status(pdf) == CAIRO_STATUS_SUCCESS) {
+        set_metadata(pdf, cd);
+        rc = draw_pages(pdf, cd, ds, err, errlen);
+    }
+    cairo_surface_finish(pdf);
+    cairo_status_t status = cairo_surface_status(pdf);
+    cairo_surface_destroy(pdf);
+    if (rc == 0 && status != CAIRO_STATUS_SUCCESS)
+        rc = fail(err, errlen, "%s: %s", path, cairo_status_to_string(status));
+    if (rc != 0) {
+        atomic_abort(&af);
+        return -1;
+    }
+    if (atomic_commit(&af) != 0)
+        return fail(err, errlen, "%s: %s", path, strerror(errno));
+    if (n_pages)
+        *n_pages = N_PAGES;
+    return 0;
+}
+
+/* PNG with its CSV, and SVG: DIR/STEM-CHART.*. */
+static int write_chart(const char *dir, const char *stem, const struct datasheet *ds,
+                       enum dsdoc_chart chart, char *err, size_t errlen)
+{
+    struct plot_figure *fig = dsdoc_chart(ds, chart, err, errlen);
+    if (!fig)
+        return -1;
+    char png[4096], svg[4096];
+    snprintf(png, sizeof png, "%s/%s-%s.png", dir, stem, dsdoc_chart_name(chart));
+    snprintf(svg, sizeof svg, "%s/%s-%s.svg", dir, stem, dsdoc_chart_name(chart));
+    int rc = fig_write(fig, png, NULL, err, errlen);
+    if (rc == 0)
+        rc = plot_render(fig, svg, NULL, NULL, err, errlen);
+    plot_figure_free(fig);
+    return rc;
+}
+
+int dsdoc_write_charts(const char *dir, const char *stem, const struct datasheet *ds,
+                       char *err, size_t errlen)
+{
+    if (atomic_mkdirs(dir) != 0)
+        return fail(err, errlen, "%s: cannot create: %s", dir, strerror(errno));
+    for (int c = 0; c < DSDOC_N_CHARTS; c++)
+        if (write_chart(dir, stem, ds, (enum dsdoc_chart)c, err, errlen) != 0)
+            return -1;
+    return 0;
+}
+
+int dsdoc_write(const char *dir, const struct case_def *cd, const struct datasheet *ds,
+                char *err, size_t errlen)
+{
+    if (dsdoc_write_charts(dir, "datasheet", ds, err, errlen) != 0)
+        return -1;
+    char pdf[4096];
+    snprintf(pdf, sizeof pdf, "%s/datasheet.pdf", dir);
+    return dsdoc_write_pdf(pdf, cd, ds, NULL, err, errlen);
+}
