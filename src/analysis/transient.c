@@ -20,6 +20,12 @@ enum transient_status transient_model(const struct case_def *cd, struct valve_mo
         snprintf(err, errlen, "%s: [setting]: %s", cd->path, msg);
         return TRANSIENT_BAD_INPUT;
     }
+    if (x0 > cp->valve.x0_max) {
+        snprintf(err, errlen, "%s: [setting]: the setting needs a pilot spring precompression "
+                 "x0 = %.4g mm, beyond the spring's range x0_max = %.4g mm", cd->path, x0 * 1e3,
+                 cp->valve.x0_max * 1e3);
+        return TRANSIENT_BAD_INPUT;
+    }
     valve_init(vm, &cp->valve, x0, cp->solver.dp_t);
     return TRANSIENT_OK;
 }
