@@ -31,6 +31,14 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
             ra->figures.dir = argv[++i];
         } else if (!strcmp(a, "--pdf")) {
             ra->figures.pdf = 1;
+        } else if (!strcmp(a, "--dpi") && i + 1 < argc) {
+            char *end;
+            ra->figures.dpi = strtod(argv[++i], &end);
+            if (*end || !(ra->figures.dpi >= 30 && ra->figures.dpi <= 1200)) {
+                fprintf(stderr, "prv run: --dpi expects a resolution from 30 to 1200, got '%s'\n",
+                        argv[i]);
+                return -1;
+            }
         } else if (!strcmp(a, "--set") && i + 1 < argc) {
             if (ra->n_sets == MAX_SETS) {
                 fprintf(stderr, "prv run: more than %d --set options\n", MAX_SETS);
@@ -41,14 +49,14 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
             ra->sets[ra->n_sets++] = a + 6;
         } else if (a[0] == '-' || ra->case_path) {
             fprintf(stderr, "prv run: unexpected argument '%s'\n"
-                    "usage: prv run CASE [-o DIR] [--figures DIR [--pdf]] [--set KEY=VALUE]...\n", a);
+                    "usage: prv run CASE [-o DIR] [--figures DIR [--pdf] [--dpi N]] [--set KEY=VALUE]...\n", a);
             return -1;
         } else {
             ra->case_path = a;
         }
     }
     if (!ra->case_path) {
-        fprintf(stderr, "usage: prv run CASE [-o DIR] [--figures DIR [--pdf]] [--set KEY=VALUE]...\n");
+        fprintf(stderr, "usage: prv run CASE [-o DIR] [--figures DIR [--pdf] [--dpi N]] [--set KEY=VALUE]...\n");
         return -1;
     }
     return 0;

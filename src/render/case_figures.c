@@ -21,7 +21,8 @@ static int emit(struct plot_figure *fig, const struct casefig_out *out, const ch
     snprintf(png, sizeof png, "%s/%s-%s.png", out->dir, name, kind);
     snprintf(svg, sizeof svg, "%s/%s-%s.svg", out->dir, name, kind);
     snprintf(pdf, sizeof pdf, "%s/%s-%s.pdf", out->dir, name, kind);
-    int rc = fig_write(fig, png, NULL, err, errlen);
+    struct plot_render_opts png_opts = {.format = PLOT_PNG, .dpi = out->dpi};
+    int rc = fig_write(fig, png, &png_opts, err, errlen);
     if (rc == 0)
         rc = plot_render(fig, svg, NULL, NULL, err, errlen);
     if (rc == 0 && out->pdf)

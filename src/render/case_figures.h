@@ -14,10 +14,12 @@
 
 #include "analysis/study.h"
 
-/* Where the figures go, and whether a PDF of each is written too. */
+/* Where the figures go, whether a PDF of each is written too, and the PNG
+ * resolution (0: plot.h's default, 150 dpi). */
 struct casefig_out {
     const char *dir;
     int pdf;
+    double dpi;
 };
 
 int casefig_transient(const struct casefig_out *out, const struct case_def *cd,
