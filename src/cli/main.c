@@ -5,7 +5,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "cli/commands.h"
-#include "render/figdiff.h"
+#include "figdiff/figdiff.h"
 
 static const char usage[] =
     "prv — dynamics of a compound (pilot-operated) pressure relief valve\n"

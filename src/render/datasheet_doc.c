@@ -1,14 +1,12 @@
-/* datasheet_doc.c — charts and the A4 PDF of a datasheet (datasheet_doc.h).
+/* datasheet_doc.c — the A4 PDF of a datasheet (datasheet_doc.h).
  *
- * Inputs are SI (struct datasheet); charts and tables show bar, L/min, ms.
- * The charts are plot.h figures, drawn onto the PDF pages with plot_draw;
- * the page text and the tables are set here with pango on the same cairo
- * context. */
+ * The charts (datasheet_charts.h) are drawn onto the PDF pages with
+ * plot_draw; the page text and the tables are set here with pango on the
+ * same cairo context. */
 #include "render/datasheet_doc.h"
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,372 +15,20 @@
 #include <pango/pangocairo.h>
 
 #include "io/atomic.h"
-#include "render/figures.h"
+#include "plot/plot_error.h"
+#include "plot/plot_text.h"
+#include "render/datasheet_page.h"
 
-static const double bar_per_pa = 1e-5, lpm_per_si = 6e4, ms_per_s = 1e3;
-
-/* A4 in points; a chart fills the text width. */
-static const double page_w = 595.276, page_h = 841.89;
-static const double margin_x = 42.0, margin_top = 36.0, margin_bottom = 36.0;
-static const double chart_h = 330.0;
-#define PT_PER_MM (72.0 / 25.4)
-
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (err && errlen) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, errlen, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
-}
-
-/* The smallest 1, 2 or 5 × 10^k multiple of half a decade at or above v. */
-static double round_up(double v)
-{
-    if (!(v > 0))
-        return 1.0;
-    double step = pow(10.0, floor(log10(v))) / 2.0;
-    return ceil(v / step - 1e-9) * step;
-}
-
-static void setting_label(const struct datasheet *ds, int i, char *buf, size_t len)
-{
-    snprintf(buf, len, "setting %.0f bar", ds->set[i].p_setting * bar_per_pa);
-}
-
-/* ---- Charts ------------------------------------------------------------------ */
-
-static const char *const chart_names[DSDOC_N_CHARTS] = {
-    [DSDOC_PQ] = "pq", [DSDOC_CRACKING] = "cracking", [DSDOC_MINIMUM] = "minimum",
-    [DSDOC_STEP] = "step", [DSDOC_STABILITY] = "stability",
-};
-
-const char *dsdoc_chart_name(enum dsdoc_chart chart)
-{
-    return (int)chart >= 0 && chart < DSDOC_N_CHARTS ? chart_names[chart] : "?";
-}
-
-/* Every chart has the size of its slot on the page, so the PNG and the
- * PDF show the same layout. */
-static struct plot_figure *new_chart(int n_panels, const char *title, const char *xlabel,
-                                     char *err, size_t errlen)
-{
-    double w_mm = (page_w - 2 * margin_x) / PT_PER_MM, h_mm = chart_h / PT_PER_MM;
-    struct plot_figure *fig = plot_figure_new(n_panels, w_mm, h_mm, err, errlen);
-    if (fig && (plot_set_title(fig, title, err, errlen) != 0 ||
-                plot_set_xlabel(fig, xlabel, err, errlen) != 0)) {
-        plot_figure_free(fig);
-        return NULL;
-    }
-    return fig;
-}
-
-static struct plot_figure *finish(struct plot_figure *fig, int rc)
-{
-    if (rc == 0)
-        return fig;
-    plot_figure_free(fig);
-    return NULL;
-}
-
-/* p1 [bar] against Q [L/min] of a static curve. */
-static int add_pq_line(struct plot_figure *fig, const struct static_curve *c,
-                       const char *label, double *p_top, char *err, size_t errlen)
-{
-    double q[DATASHEET_N_CURVE], p[DATASHEET_N_CURVE];
-    size_t n = c->n < DATASHEET_N_CURVE ? c->n : DATASHEET_N_CURVE;
-    for (size_t i = 0; i < n; i++) {
-        q[i] = c->pts[i].Q * lpm_per_si;
-        p[i] = c->pts[i].p1 * bar_per_pa;
-        *p_top = fmax(*p_top, p[i]);
-    }
-    return plot_add_line(fig, 0, label, q, p, n, err, errlen);
-}
-
-static struct plot_figure *chart_pq(const struct datasheet *ds, char *err, size_t errlen)
-{
-    struct plot_figure *fig = new_chart(1, "Inlet pressure against flow, at each setting",
-                                        "Q [L/min]", err, errlen);
-    if (!fig)
-        return NULL;
-    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
-    double top = 0.0;
-    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
-        char label[64];
-        setting_label(ds, i, label, sizeof label);
-        rc = add_pq_line(fig, &ds->set[i].curve, label, &top, err, errlen);
-    }
-    /* Catalogue style: both axes from zero; a quarter on top for the legend. */
-    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * lpm_per_si));
-    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.25));
-    return finish(fig, rc);
-}
-
-static struct plot_figure *chart_minimum(const struct datasheet *ds, char *err,
-                                         size_t errlen)
-{
-    struct plot_figure *fig = new_chart(1, "Minimum settable pressure against flow",
-                                        "Q [L/min]", err, errlen);
-    if (!fig)
-        return NULL;
-    int rc = plot_set_ylabel(fig, 0, "p<sub>1, min</sub> [bar]", err, errlen);
-    double top = 0.0;
-    if (rc == 0)
-        rc = add_pq_line(fig, &ds->minimum, "pilot spring relaxed (x<sub>0</sub> = 0)", &top,
-                         err, errlen);
-    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * lpm_per_si));
-    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.15));
-    return finish(fig, rc);
-}
-
-/* One quantity of the cracking sweep against the setting, in bar. */
-static int add_sweep_line(struct plot_figure *fig, int panel, const struct datasheet *ds,
-                          const char *label, double (*value)(const struct datasheet_crack *),
-                          char *err, size_t errlen)
-{
-    double x[DATASHEET_N_SWEEP], y[DATASHEET_N_SWEEP];
-    for (int i = 0; i < DATASHEET_N_SWEEP; i++) {
-        x[i] = ds->sweep[i].p_setting * bar_per_pa;
-        y[i] = value(&ds->sweep[i]) * bar_per_pa;
-    }
-    return plot_add_line(fig, panel, label, x, y, DATASHEET_N_SWEEP, err, errlen);
-}
-
-static double pilot_crack(const struct datasheet_crack *c) { return c->p_crack_pilot; }
-static double main_crack(const struct datasheet_crack *c) { return c->p_crack_main; }
-static double rated(const struct datasheet_crack *c) { return c->p_rated; }
-static double override(const struct datasheet_crack *c) { return c->p_override; }
-static double main_over_pilot(const struct datasheet_crack *c)
-{
-    return c->p_crack_main - c->p_crack_pilot;
-}
-
-static struct plot_figure *chart_cracking(const struct datasheet *ds, char *err,
-                                          size_t errlen)
-{
-    struct plot_figure *fig =
-        new_chart(2, "Cracking pressures and pressure override against the setting",
-                  "setting (pilot cracking pressure) [bar]", err, errlen);
-    if (!fig)
-        return NULL;
-    char rated_label[96];
-    snprintf(rated_label, sizeof rated_label, "at the rated flow, %.4g L/min",
-             ds->Q_rated * lpm_per_si);
-    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
-    if (rc == 0)
-        rc = plot_set_ylabel(fig, 1, "Δp [bar]", err, errlen);
-    if (rc == 0)
-        rc = add_sweep_line(fig, 0, ds, "pilot cracks", pilot_crack, err, errlen);
-    if (rc == 0)
-        rc = add_sweep_line(fig, 0, ds, "main stage cracks", main_crack, err, errlen);
-    if (rc == 0)
-        rc = add_sweep_line(fig, 0, ds, rated_label, rated, err, errlen);
-    if (rc == 0)
-        rc = add_sweep_line(fig, 1, ds, "override: at the rated flow minus pilot cracking",
-                            override, err, errlen);
-    if (rc == 0)
-        rc = add_sweep_line(fig, 1, ds, "main cracking minus pilot cracking", main_over_pilot,
-                            err, errlen);
-    double top = 0.0, dp_top = 0.0;
-    for (int i = 0; i < DATASHEET_N_SWEEP; i++) {
-        top = fmax(top, ds->sweep[i].p_rated * bar_per_pa);
-        dp_top = fmax(dp_top, ds->sweep[i].p_override * bar_per_pa);
-    }
-    plot_set_xrange(fig, 0.0, round_up(ds->sweep[DATASHEET_N_SWEEP - 1].p_setting * bar_per_pa));
-    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.1));
-    plot_set_yrange(fig, 1, 0.0, round_up(dp_top * 1.6));
-    return finish(fig, rc);
-}
-
-/* The time the step chart shows: twice the longest settling time and three
- * times the latest peak, so every rise and its ringing are in view; the
- * whole run when no setting has either. */
-static double step_window(const struct datasheet *ds)
-{
-    double t_end = 0.0, wanted = 0.0;
-    for (int i = 0; i < ds->n_settings; i++) {
-        const struct trace *tr = &ds->set[i].step.sim.trace;
-        const struct metrics *m = &ds->set[i].step.metrics;
-        if (tr->n > 0)
-            t_end = fmax(t_end, tr->col[TR_T][tr->n - 1]);
-        if (isfinite(m->t_settle))
-            wanted = fmax(wanted, 2.0 * m->t_settle);
-        if (isfinite(m->t_peak))
-            wanted = fmax(wanted, 3.0 * m->t_peak);
-    }
-    if (wanted <= 0.0)
-        return t_end;
-    return fmin(t_end, round_up(wanted * ms_per_s) / ms_per_s);
-}
-
-static int add_step_line(struct plot_figure *fig, const struct trace *tr, double t_show,
-                         const char *label, char *err, size_t errlen)
-{
-    size_t n = 0;
-    while (n < tr->n && tr->col[TR_T][n] <= t_show * (1.0 + 1e-9))
-        n++;
-    double *t = malloc((n ? n : 1) * sizeof *t), *p = malloc((n ? n : 1) * sizeof *p);
-    int rc = -1;
-    if (t && p) {
-        for (size_t i = 0; i < n; i++) {
-            t[i] = tr->col[TR_T][i] * ms_per_s;
-            p[i] = tr->col[TR_P1][i] * bar_per_pa;
-        }
-        rc = plot_add_line(fig, 0, label, t, p, n, err, errlen);
-    } else {
-        fail(err, errlen, "out of memory");
-    }
-    free(t);
-    free(p);
-    return rc;
-}
-
-static struct plot_figure *chart_step(const struct datasheet *ds, char *err, size_t errlen)
-{
-    char title[128];
-    snprintf(title, sizeof title, "Step response: flow step 0 → %.4g L/min at t = 0",
-             ds->Q_rated * lpm_per_si);
-    struct plot_figure *fig = new_chart(1, title, "t [ms]", err, errlen);
-    if (!fig)
-        return NULL;
-    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
-    double t_show = step_window(ds), top = 0.0;
-    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
-        char label[64];
-        setting_label(ds, i, label, sizeof label);
-        rc = add_step_line(fig, &ds->set[i].step.sim.trace, t_show, label, err, errlen);
-        top = fmax(top, ds->set[i].step.metrics.p_peak * bar_per_pa);
-        top = fmax(top, ds->set[i].step.metrics.p_settled * bar_per_pa);
-    }
-    plot_set_xrange(fig, 0.0, t_show * ms_per_s);
-    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.12));
-    return finish(fig, rc);
-}
-
-/* Lowest ζ on the chart, for the extent of the chatter band. */
-static double lowest_zeta(const struct datasheet *ds, int *i_min, int *k_min)
-{
-    double lo = INFINITY;
-    for (int i = 0; i < ds->n_settings; i++)
-        for (int k = 0; k < DATASHEET_N_FLOWS; k++)
-            if (ds->set[i].stab[k].zeta < lo) {
-                lo = ds->set[i].stab[k].zeta;
-                *i_min = i;
-                *k_min = k;
-            }
-    return lo;
-}
-
-static double highest_zeta(const struct datasheet *ds)
-{
-    double hi = -INFINITY;
-    for (int i = 0; i < ds->n_settings; i++)
-        for (int k = 0; k < DATASHEET_N_FLOWS; k++)
-            if (isfinite(ds->set[i].stab[k].zeta))
-                hi = fmax(hi, ds->set[i].stab[k].zeta);
-    return hi;
-}
-
-/* The point of setting i that a chatter label points at: the chattering
- * flow nearest to slot (j + 1) / (m + 1) of the axis, so that m labels
- * spread along it; -1 when the setting never chatters. */
-static int chatter_point(const struct datasheet *ds, int i, int j, int m)
-{
-    int want = (j + 1) * DATASHEET_N_FLOWS / (m + 1), best = -1;
-    for (int k = 0; k < DATASHEET_N_FLOWS; k++)
-        if (ds->set[i].stab[k].chatter && (best < 0 || abs(k - want) < abs(best - want)))
-            best = k;
-    return best;
-}
-
-/* "chatter, 250 bar" in the lower part of the band, with an arrow to each
- * setting's line where it chatters. The offset is in mm: the data height
- * is turned into mm with the panel's approximate height. */
-static int mark_chatter(struct plot_figure *fig, const struct datasheet *ds, double band_lo,
-                        double top, char *err, size_t errlen)
-{
-    int m = 0;
-    for (int i = 0; i < ds->n_settings; i++)
-        m += chatter_point(ds, i, 0, 1) >= 0;
-    double panel_mm = 0.72 * chart_h / PT_PER_MM, mm_per_zeta = panel_mm / (top - band_lo);
-    for (int i = 0, j = 0; i < ds->n_settings; i++) {
-        int k = chatter_point(ds, i, j, m);
-        if (k < 0)
-            continue;
-        double zeta = ds->set[i].stab[k].zeta;
-        zeta = isfinite(zeta) ? zeta : 0.0;
-        char text[96];
-        snprintf(text, sizeof text, "chatter, %.0f bar", ds->set[i].p_setting * bar_per_pa);
-        double dy_mm = (0.6 * band_lo - zeta) * mm_per_zeta;
-        if (plot_add_arrow(fig, 0, ds->flows[k] * lpm_per_si, zeta, 6.0, dy_mm, text, err,
-                           errlen) != 0)
-            return -1;
-        j++;
-    }
-    return 0;
-}
-
-static struct plot_figure *chart_stability(const struct datasheet *ds, char *err,
-                                           size_t errlen)
-{
-    struct plot_figure *fig = new_chart(1, "Damping ratio of the least-damped mode "
-                                           "(linearised at each steady state)",
-                                        "Q [L/min]", err, errlen);
-    if (!fig)
-        return NULL;
-    int i_min = 0, k_min = 0, rc = plot_set_ylabel(fig, 0, "ζ [–]", err, errlen);
-    double lo = lowest_zeta(ds, &i_min, &k_min);
-    double band_lo = -0.1;
-    if (isfinite(lo) && lo < -0.05)
-        band_lo = -round_up(-1.3 * lo);
-    if (rc == 0)
-        rc = plot_add_hband(fig, 0, "ζ ≤ 0: chatter", band_lo, 0.0, err, errlen);
-    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
-        double q[DATASHEET_N_FLOWS], z[DATASHEET_N_FLOWS];
-        for (int k = 0; k < DATASHEET_N_FLOWS; k++) {
-            q[k] = ds->flows[k] * lpm_per_si;
-            z[k] = ds->set[i].stab[k].zeta;
-        }
-        char label[64];
-        setting_label(ds, i, label, sizeof label);
-        rc = plot_add_line(fig, 0, label, q, z, DATASHEET_N_FLOWS, err, errlen);
-    }
-    /* Head room above the lines for the legend of every setting. */
-    double top = round_up(fmax(highest_zeta(ds), 0.05) * 1.6);
-    if (rc == 0)
-        rc = mark_chatter(fig, ds, band_lo, top, err, errlen);
-    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * lpm_per_si));
-    plot_set_yrange(fig, 0, band_lo, top);
-    return finish(fig, rc);
-}
-
-struct plot_figure *dsdoc_chart(const struct datasheet *ds, enum dsdoc_chart chart,
-                                char *err, size_t errlen)
-{
-    if (ds->n_settings < 1) {
-        fail(err, errlen, "datasheet: no settings");
-        return NULL;
-    }
-    switch (chart) {
-    case DSDOC_PQ: return chart_pq(ds, err, errlen);
-    case DSDOC_CRACKING: return chart_cracking(ds, err, errlen);
-    case DSDOC_MINIMUM: return chart_minimum(ds, err, errlen);
-    case DSDOC_STEP: return chart_step(ds, err, errlen);
-    case DSDOC_STABILITY: return chart_stability(ds, err, errlen);
-    default: break;
-    }
-    fail(err, errlen, "datasheet: no chart %d", (int)chart);
-    return NULL;
-}
+/* The rest of the A4 page; datasheet_page.h has its width and side margins. */
+static const double page_h = 841.89;
+static const double margin_top = 36.0, margin_bottom = 36.0;
+static const double text_x1 = DSDOC_PAGE_W - DSDOC_MARGIN_X; /* right edge of the text */
 
 /* ---- Page text ------------------------------------------------------------------ */
 
 struct doc {
     cairo_t *cr;
-    PangoFontMap *fonts;
-    PangoContext *pango;
+    struct plot_canvas canvas; /* pango, with the plots' fixed font options */
     const struct case_def *cd;
     const struct datasheet *ds;
     int page, n_pages;
@@ -390,22 +36,8 @@ struct doc {
 
 static const char font_family[] = "DejaVu Sans";
 static const double font_body = 8.5, font_small = 7.5, font_head = 9.5, font_title = 15.0;
-static const double rule_grey = 0.55, text_x1 = 595.276 - 42.0;
+static const double rule_grey = 0.55;
 
-/* Fixed font options and 72 dpi, as plot.c, so the PDF repeats byte for byte. */
-static PangoContext *make_pango(PangoFontMap *fonts, cairo_t *cr)
-{
-    PangoContext *pango = pango_font_map_create_context(fonts);
-    cairo_font_options_t *opts = cairo_font_options_create();
-    cairo_font_options_set_antialias(opts, CAIRO_ANTIALIAS_GRAY);
-    cairo_font_options_set_hint_style(opts, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(opts, CAIRO_HINT_METRICS_OFF);
-    pango_cairo_context_set_font_options(pango, opts);
-    cairo_font_options_destroy(opts);
-    pango_cairo_context_set_resolution(pango, 72.0);
-    pango_cairo_update_context(cr, pango);
-    return pango;
-}
 
 struct text_style {
     double size;
@@ -417,7 +49,7 @@ struct text_style {
 static PangoLayout *make_layout(struct doc *d, const struct text_style *ts, double width,
                                 const char *markup)
 {
-    PangoLayout *layout = pango_layout_new(d->pango);
+    PangoLayout *layout = pango_layout_new(d->canvas.pango);
     PangoFontDescription *font = pango_font_description_new();
     pango_font_description_set_family(font, font_family);
     pango_font_description_set_size(font, (gint)lround(ts->size * PANGO_SCALE));
@@ -456,7 +88,7 @@ static void hrule(struct doc *d, double y, double width_pt, double grey)
 {
     cairo_set_source_rgb(d->cr, grey, grey, grey);
     cairo_set_line_width(d->cr, width_pt);
-    cairo_move_to(d->cr, margin_x, y);
+    cairo_move_to(d->cr, DSDOC_MARGIN_X, y);
     cairo_line_to(d->cr, text_x1, y);
     cairo_stroke(d->cr);
 }
@@ -473,9 +105,9 @@ static double page_header(struct doc *d)
     snprintf(right, sizeof right, "page %d of %d", d->page, d->n_pages);
     struct text_style head = {font_head, 0, PANGO_ALIGN_LEFT, 0};
     struct text_style head_r = {font_head, 0, PANGO_ALIGN_RIGHT, 0};
-    double w = text_x1 - margin_x;
-    text_at(d, margin_x, margin_top - 14, w, &head, left);
-    text_at(d, margin_x, margin_top - 14, w, &head_r, right);
+    double w = text_x1 - DSDOC_MARGIN_X;
+    text_at(d, DSDOC_MARGIN_X, margin_top - 14, w, &head, left);
+    text_at(d, DSDOC_MARGIN_X, margin_top - 14, w, &head_r, right);
     hrule(d, margin_top + 2, 0.8, 0);
     plot_source_date(date, sizeof date);
     date[10] = '\0';
@@ -485,7 +117,7 @@ static double page_header(struct doc *d)
     g_free(path);
     struct text_style small = {font_small, 0, PANGO_ALIGN_LEFT, rule_grey};
     hrule(d, page_h - margin_bottom + 4, 0.4, rule_grey);
-    text_at(d, margin_x, page_h - margin_bottom + 7, w, &small, foot);
+    text_at(d, DSDOC_MARGIN_X, page_h - margin_bottom + 7, w, &small, foot);
     return margin_top + 12;
 }
 
@@ -507,7 +139,7 @@ struct table {
 static double table_row(struct doc *d, const struct table *t, double y, const char *const *cells,
                         int bold)
 {
-    double x = margin_x, h = 0;
+    double x = DSDOC_MARGIN_X, h = 0;
     struct text_style ts = {t->size, bold, PANGO_ALIGN_LEFT, 0};
     for (int c = 0; c < t->n_cols; c++) {
         ts.align = t->align[c];
@@ -639,7 +271,7 @@ static double parameter_table(struct doc *d, double y)
     if (!t)
         return 0;
     t->size = font_small;
-    double w = text_x1 - margin_x;
+    double w = text_x1 - DSDOC_MARGIN_X;
     table_set(t, 0, "section", 52, PANGO_ALIGN_LEFT);
     table_set(t, 1, "symbol", 54, PANGO_ALIGN_LEFT);
     table_set(t, 2, "parameter", w - 52 - 54 - 58 - 42 - 52, PANGO_ALIGN_LEFT);
@@ -659,7 +291,7 @@ static double parameter_table(struct doc *d, double y)
     double h = table_draw(d, t, y);
     free(t);
     struct text_style note = {font_small, 0, PANGO_ALIGN_LEFT, 0.3};
-    h += 3 + text_at(d, margin_x, y + h + 3, w, &note,
+    h += 3 + text_at(d, DSDOC_MARGIN_X, y + h + 3, w, &note,
                      "Sources: T1 = the paper's Table 1, S = its text, A = assumed here, "
                      "calibrated = fitted by prv calibrate within a plausible range.");
     return h;
@@ -672,7 +304,7 @@ static void settings_text(const struct datasheet *ds, char *buf, size_t len)
     buf[0] = '\0';
     for (int i = 0; i < ds->n_settings && at < len; i++)
         at += (size_t)snprintf(buf + at, len - at, "%s%.4g", i ? ", " : "",
-                               ds->set[i].p_setting * bar_per_pa);
+                               ds->set[i].p_setting * DSDOC_BAR_PER_PA);
     if (at < len)
         snprintf(buf + at, len - at, " bar");
 }
@@ -698,10 +330,11 @@ static double ratings_block(struct doc *d, double y)
              "<b>Rated flow</b>  Q<sub>rated</sub> = %.4g L/min     <b>Maximum setting</b>  "
              "p<sub>max</sub> = %.4g bar     <b>Pilot spring range</b>  x<sub>0</sub> ≤ %.4g mm "
              "(settings up to %.0f bar)",
-             types[cp->valve.variant], settings, d->ds->Q_rated * lpm_per_si, d->ds->p_max * bar_per_pa,
-             cp->valve.x0_max * 1e3, cp->valve.x0_max * cp->valve.k_p / vm.A_p * bar_per_pa);
+             types[cp->valve.variant], settings, d->ds->Q_rated * DSDOC_LPM_PER_SI,
+             d->ds->p_max * DSDOC_BAR_PER_PA, cp->valve.x0_max * 1e3,
+             cp->valve.x0_max * cp->valve.k_p / vm.A_p * DSDOC_BAR_PER_PA);
     struct text_style body = {font_body, 0, PANGO_ALIGN_LEFT, 0};
-    return text_at(d, margin_x, y, text_x1 - margin_x, &body, text);
+    return text_at(d, DSDOC_MARGIN_X, y, text_x1 - DSDOC_MARGIN_X, &body, text);
 }
 
 /* The oil named from its viscosity grade when it is the ISO VG 32 of
@@ -750,11 +383,11 @@ static double assumptions_block(struct doc *d, double y)
              "f) linear springs: main k<sub>m</sub> = %.4g N/mm with y<sub>0</sub> = %.3g mm "
              "precompression, pilot k<sub>p</sub> = %.4g N/mm\n"
              "g) zero outlet pressure: every pressure is gauge against the tank port",
-             oil, p->V1 * 1e3, d->ds->Q_rated * lpm_per_si, p->nu * 1e6, p->rho,
+             oil, p->V1 * 1e3, d->ds->Q_rated * DSDOC_LPM_PER_SI, p->nu * 1e6, p->rho,
              p->beta * 1e-6, p->Cd, volumes, p->b_m, p->b_p, p->k_m * 1e-3, p->y0 * 1e3,
              p->k_p * 1e-3);
     struct text_style body = {font_body, 0, PANGO_ALIGN_LEFT, 0};
-    return text_at(d, margin_x, y, text_x1 - margin_x, &body, text);
+    return text_at(d, DSDOC_MARGIN_X, y, text_x1 - DSDOC_MARGIN_X, &body, text);
 }
 
 static int front_page(struct doc *d)
@@ -765,9 +398,9 @@ static int front_page(struct doc *d)
     char *name = g_markup_escape_text(d->cd->name, -1);
     snprintf(title, sizeof title, "Datasheet: %s", name);
     g_free(name);
-    y += 4 + text_at(d, margin_x, y + 4, text_x1 - margin_x, &big, title);
+    y += 4 + text_at(d, DSDOC_MARGIN_X, y + 4, text_x1 - DSDOC_MARGIN_X, &big, title);
     struct text_style sub = {font_body, 0, PANGO_ALIGN_LEFT, 0.3};
-    y += 2 + text_at(d, margin_x, y + 2, text_x1 - margin_x, &sub,
+    y += 2 + text_at(d, DSDOC_MARGIN_X, y + 2, text_x1 - DSDOC_MARGIN_X, &sub,
                      "Static characteristics, step responses and stability from the "
                      "compound relief valve model; every value below is the valve file's.");
     y += 10 + ratings_block(d, y + 10);
@@ -785,7 +418,8 @@ static int draw_chart(struct doc *d, const struct datasheet *ds, enum dsdoc_char
     struct plot_figure *fig = dsdoc_chart(ds, chart, err, errlen);
     if (!fig)
         return -1;
-    int rc = plot_draw(fig, d->cr, margin_x, y, text_x1 - margin_x, chart_h, err, errlen);
+    int rc = plot_draw(fig, d->cr, DSDOC_MARGIN_X, y, text_x1 - DSDOC_MARGIN_X, DSDOC_CHART_H, err,
+                       errlen);
     plot_figure_free(fig);
     return rc;
 }
@@ -793,7 +427,7 @@ static int draw_chart(struct doc *d, const struct datasheet *ds, enum dsdoc_char
 static double note(struct doc *d, double y, const char *markup)
 {
     struct text_style ts = {font_small, 0, PANGO_ALIGN_LEFT, 0.25};
-    return text_at(d, margin_x, y, text_x1 - margin_x, &ts, markup);
+    return text_at(d, DSDOC_MARGIN_X, y, text_x1 - DSDOC_MARGIN_X, &ts, markup);
 }
 
 static int static_page(struct doc *d, char *err, size_t errlen)
@@ -801,13 +435,13 @@ static int static_page(struct doc *d, char *err, size_t errlen)
     double y = page_header(d);
     if (draw_chart(d, d->ds, DSDOC_PQ, y, err, errlen) != 0)
         return -1;
-    y += chart_h + 4;
+    y += DSDOC_CHART_H + 4;
     y += note(d, y, "Steady states from zero flow (pilot cracking) to the rated flow. The "
                     "steep start is the pilot stage alone; the main stage takes over where "
                     "the line bends.") + 10;
     if (draw_chart(d, d->ds, DSDOC_MINIMUM, y, err, errlen) != 0)
         return -1;
-    y += chart_h + 4;
+    y += DSDOC_CHART_H + 4;
     note(d, y, "The lowest inlet pressure the valve holds at each flow: the pilot spring "
                "fully relaxed (x<sub>0</sub> = 0), so only the main spring and the pilot "
                "line's pressure drop hold the main poppet.");
@@ -824,19 +458,19 @@ static double static_table(struct doc *d, double y)
     const char *heads[] = {"setting [bar]", "x<sub>0</sub> [mm]", "pilot cracks [bar]",
                            "main cracks [bar]", "main cracks at [L/min]",
                            "p<sub>1</sub> at Q<sub>rated</sub> [bar]", "override [bar]"};
-    double w = (text_x1 - margin_x) / 7;
+    double w = (text_x1 - DSDOC_MARGIN_X) / 7;
     for (int c = 0; c < 7; c++)
         table_set(t, c, heads[c], w, PANGO_ALIGN_RIGHT);
     for (int i = 0; i < ds->n_settings; i++) {
         const struct static_curve *c = &ds->set[i].curve;
         char (*row)[CELL_LEN] = t->cell[t->n_rows++];
-        cell_num(row[0], ds->set[i].p_setting * bar_per_pa, "%.4g");
+        cell_num(row[0], ds->set[i].p_setting * DSDOC_BAR_PER_PA, "%.4g");
         cell_num(row[1], ds->set[i].x0 * 1e3, "%.2f");
-        cell_num(row[2], c->p_crack_pilot * bar_per_pa, "%.1f");
-        cell_num(row[3], c->p_crack_main * bar_per_pa, "%.1f");
-        cell_num(row[4], c->Q_crack_main * lpm_per_si, "%.2f");
-        cell_num(row[5], c->p_rated * bar_per_pa, "%.1f");
-        cell_num(row[6], c->p_override * bar_per_pa, "%.1f");
+        cell_num(row[2], c->p_crack_pilot * DSDOC_BAR_PER_PA, "%.1f");
+        cell_num(row[3], c->p_crack_main * DSDOC_BAR_PER_PA, "%.1f");
+        cell_num(row[4], c->Q_crack_main * DSDOC_LPM_PER_SI, "%.2f");
+        cell_num(row[5], c->p_rated * DSDOC_BAR_PER_PA, "%.1f");
+        cell_num(row[6], c->p_override * DSDOC_BAR_PER_PA, "%.1f");
     }
     double h = table_draw(d, t, y);
     free(t);
@@ -848,7 +482,7 @@ static int cracking_page(struct doc *d, char *err, size_t errlen)
     double y = page_header(d);
     if (draw_chart(d, d->ds, DSDOC_CRACKING, y, err, errlen) != 0)
         return -1;
-    y += chart_h + 10;
+    y += DSDOC_CHART_H + 10;
     y += static_table(d, y) + 4;
     char text[512];
     snprintf(text, sizeof text,
@@ -856,7 +490,7 @@ static int cracking_page(struct doc *d, char *err, size_t errlen)
              "pilot flow's pressure drop across orifice 7 overcomes the main spring "
              "(k<sub>m</sub> y<sub>0</sub> / A<sub>m</sub>). Pressure override: inlet "
              "pressure at the rated flow (%.4g L/min) minus the pilot cracking pressure.",
-             d->ds->Q_rated * lpm_per_si);
+             d->ds->Q_rated * DSDOC_LPM_PER_SI);
     note(d, y, text);
     return 0;
 }
@@ -871,21 +505,21 @@ static double metrics_table(struct doc *d, double y)
     const char *heads[] = {"setting [bar]", "P<sub>o</sub> [bar]", "P<sub>1</sub> [bar]",
                            "P<sub>1</sub> [%]", "T<sub>1</sub> [ms]", "T<sub>d</sub> [ms]",
                            "r<sub>d</sub>", "ζ", "T<sub>s</sub> [ms]", "ζ<sub>lin</sub>"};
-    double w = (text_x1 - margin_x) / 10;
+    double w = (text_x1 - DSDOC_MARGIN_X) / 10;
     for (int c = 0; c < 10; c++)
         table_set(t, c, heads[c], w, PANGO_ALIGN_RIGHT);
     for (int i = 0; i < ds->n_settings; i++) {
         const struct metrics *m = &ds->set[i].step.metrics;
         char (*row)[CELL_LEN] = t->cell[t->n_rows++];
-        cell_num(row[0], ds->set[i].p_setting * bar_per_pa, "%.4g");
-        cell_num(row[1], m->p_increment * bar_per_pa, "%.1f");
-        cell_num(row[2], m->overshoot * bar_per_pa, "%.2f");
+        cell_num(row[0], ds->set[i].p_setting * DSDOC_BAR_PER_PA, "%.4g");
+        cell_num(row[1], m->p_increment * DSDOC_BAR_PER_PA, "%.1f");
+        cell_num(row[2], m->overshoot * DSDOC_BAR_PER_PA, "%.2f");
         cell_num(row[3], m->overshoot_pct, "%.1f");
-        cell_num(row[4], m->t_peak * ms_per_s, "%.1f");
-        cell_num(row[5], m->period * ms_per_s, "%.1f");
+        cell_num(row[4], m->t_peak * DSDOC_MS_PER_S, "%.1f");
+        cell_num(row[5], m->period * DSDOC_MS_PER_S, "%.1f");
         cell_num(row[6], m->amplitude_ratio, "%.3f");
         cell_num(row[7], m->zeta, "%.3f");
-        cell_num(row[8], m->t_settle * ms_per_s, "%.1f");
+        cell_num(row[8], m->t_settle * DSDOC_MS_PER_S, "%.1f");
         cell_num(row[9], ds->set[i].stab[DATASHEET_N_FLOWS - 1].zeta, "%.3f");
     }
     double h = table_draw(d, t, y);
@@ -898,7 +532,7 @@ static int step_page(struct doc *d, char *err, size_t errlen)
     double y = page_header(d);
     if (draw_chart(d, d->ds, DSDOC_STEP, y, err, errlen) != 0)
         return -1;
-    y += chart_h + 10;
+    y += DSDOC_CHART_H + 10;
     y += metrics_table(d, y) + 4;
     note(d, y, "Measures of the step response (the paper's Fig. 7), read from p<sub>1</sub>: "
                "P<sub>o</sub> pressure increment (settled minus initial), P<sub>1</sub> "
@@ -936,7 +570,7 @@ static void chatter_range(const struct datasheet *ds, const struct datasheet_set
         snprintf(cell, CELL_LEN, "stable");
     else
         snprintf(cell, CELL_LEN, "<b>chatter</b> %.3g–%.3g L/min",
-                 ds->flows[first] * lpm_per_si, ds->flows[last] * lpm_per_si);
+                 ds->flows[first] * DSDOC_LPM_PER_SI, ds->flows[last] * DSDOC_LPM_PER_SI);
 }
 
 static double stability_table(struct doc *d, double y)
@@ -946,7 +580,7 @@ static double stability_table(struct doc *d, double y)
         return 0;
     const struct datasheet *ds = d->ds;
     t->size = font_body;
-    double w = text_x1 - margin_x;
+    double w = text_x1 - DSDOC_MARGIN_X;
     table_set(t, 0, "setting [bar]", 0.15 * w, PANGO_ALIGN_RIGHT);
     table_set(t, 1, "lowest ζ", 0.13 * w, PANGO_ALIGN_RIGHT);
     table_set(t, 2, "at Q [L/min]", 0.15 * w, PANGO_ALIGN_RIGHT);
@@ -956,9 +590,9 @@ static double stability_table(struct doc *d, double y)
         const struct datasheet_setting *set = &ds->set[i];
         int k = least_damped(set);
         char (*row)[CELL_LEN] = t->cell[t->n_rows++];
-        cell_num(row[0], set->p_setting * bar_per_pa, "%.4g");
+        cell_num(row[0], set->p_setting * DSDOC_BAR_PER_PA, "%.4g");
         cell_num(row[1], set->stab[k].zeta, "%.3f");
-        cell_num(row[2], ds->flows[k] * lpm_per_si, "%.3g");
+        cell_num(row[2], ds->flows[k] * DSDOC_LPM_PER_SI, "%.3g");
         cell_num(row[3], set->stab[k].freq, "%.0f");
         chatter_range(ds, set, row[4]);
     }
@@ -972,7 +606,7 @@ static int stability_page(struct doc *d, char *err, size_t errlen)
     double y = page_header(d);
     if (draw_chart(d, d->ds, DSDOC_STABILITY, y, err, errlen) != 0)
         return -1;
-    y += chart_h + 10;
+    y += DSDOC_CHART_H + 10;
     y += stability_table(d, y) + 4;
     note(d, y, "At each steady state the model is linearised with its analytic Jacobian, "
                "open poppets free; the eigenvalues λ of the active states give each mode's "
@@ -1016,8 +650,8 @@ static void set_metadata(cairo_surface_t *pdf, const struct case_def *cd)
 static int draw_pages(cairo_surface_t *pdf, const struct case_def *cd,
                       const struct datasheet *ds, char *err, size_t errlen)
 {
-    struct doc d = {cairo_create(pdf), pango_cairo_font_map_new(), NULL, cd, ds, 0, N_PAGES};
-    d.pango = make_pango(d.fonts, d.cr);
+    struct doc d = {.cr = cairo_create(pdf), .cd = cd, .ds = ds, .n_pages = N_PAGES};
+    plot_canvas_open(&d.canvas, d.cr, NULL, NULL);
     int rc = 0;
     for (int i = 0; i < N_PAGES && rc == 0; i++) {
         d.page = i + 1;
@@ -1025,9 +659,8 @@ static int draw_pages(cairo_surface_t *pdf, const struct case_def *cd,
         cairo_show_page(d.cr);
     }
     if (rc == 0 && cairo_status(d.cr) != CAIRO_STATUS_SUCCESS)
-        rc = fail(err, errlen, "PDF: %s", cairo_status_to_string(cairo_status(d.cr)));
-    g_object_unref(d.pango);
-    g_object_unref(d.fonts);
+        rc = plot_error(err, errlen, "PDF: %s", cairo_status_to_string(cairo_status(d.cr)));
+    plot_canvas_close(&d.canvas);
     cairo_destroy(d.cr);
     return rc;
 }
@@ -1037,8 +670,8 @@ int dsdoc_write_pdf(const char *path, const struct case_def *cd, const struct da
 {
     struct atomic_file af;
     if (atomic_open(&af, path) != 0)
-        return fail(err, errlen, "%s: %s", path, strerror(errno));
-    cairo_surface_t *pdf = cairo_pdf_surface_create_for_stream(write_stream, af.fp, page_w,
+        return plot_error(err, errlen, "%s: %s", path, strerror(errno));
+    cairo_surface_t *pdf = cairo_pdf_surface_create_for_stream(write_stream, af.fp, DSDOC_PAGE_W,
                                                                page_h);
     int rc = 0;
     if (cairo_surface_status(pdf) == CAIRO_STATUS_SUCCESS) {
@@ -1049,43 +682,15 @@ int dsdoc_write_pdf(const char *path, const struct case_def *cd, const struct da
     cairo_status_t status = cairo_surface_status(pdf);
     cairo_surface_destroy(pdf);
     if (rc == 0 && status != CAIRO_STATUS_SUCCESS)
-        rc = fail(err, errlen, "%s: %s", path, cairo_status_to_string(status));
+        rc = plot_error(err, errlen, "%s: %s", path, cairo_status_to_string(status));
     if (rc != 0) {
         atomic_abort(&af);
         return -1;
     }
     if (atomic_commit(&af) != 0)
-        return fail(err, errlen, "%s: %s", path, strerror(errno));
+        return plot_error(err, errlen, "%s: %s", path, strerror(errno));
     if (n_pages)
         *n_pages = N_PAGES;
-    return 0;
-}
-
-/* PNG with its CSV, and SVG: DIR/STEM-CHART.*. */
-static int write_chart(const char *dir, const char *stem, const struct datasheet *ds,
-                       enum dsdoc_chart chart, char *err, size_t errlen)
-{
-    struct plot_figure *fig = dsdoc_chart(ds, chart, err, errlen);
-    if (!fig)
-        return -1;
-    char png[4096], svg[4096];
-    snprintf(png, sizeof png, "%s/%s-%s.png", dir, stem, dsdoc_chart_name(chart));
-    snprintf(svg, sizeof svg, "%s/%s-%s.svg", dir, stem, dsdoc_chart_name(chart));
-    int rc = fig_write(fig, png, NULL, err, errlen);
-    if (rc == 0)
-        rc = plot_render(fig, svg, NULL, NULL, err, errlen);
-    plot_figure_free(fig);
-    return rc;
-}
-
-int dsdoc_write_charts(const char *dir, const char *stem, const struct datasheet *ds,
-                       char *err, size_t errlen)
-{
-    if (atomic_mkdirs(dir) != 0)
-        return fail(err, errlen, "%s: cannot create: %s", dir, strerror(errno));
-    for (int c = 0; c < DSDOC_N_CHARTS; c++)
-        if (write_chart(dir, stem, ds, (enum dsdoc_chart)c, err, errlen) != 0)
-            return -1;
     return 0;
 }
 

@@ -5,10 +5,10 @@
  * copies it. Units in labels come from trace_column_name so the figures
  * and the run CSV never disagree. */
 #include "render/figures.h"
-#include "render/ticks.h"
+#include "plot/plot_error.h"
+#include "plot/ticks.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,17 +28,6 @@ static const char *const symbols[TR_NCOL] = {
     [TR_Q5] = "Q<sub>5</sub>",   [TR_QSC] = "Q<sub>sc</sub>",
     [TR_QDC] = "Q<sub>dc</sub>",
 };
-
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (err && errlen) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, errlen, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
-}
 
 static double display_scale(enum trace_col c)
 {
@@ -73,7 +62,7 @@ int fig_column_label(enum trace_col col, char *buf, size_t len)
 static int check_trace(const struct trace *tr, char *err, size_t errlen)
 {
     if (!tr || tr->n < 2)
-        return fail(err, errlen, "figure: trace has fewer than two rows");
+        return plot_error(err, errlen, "figure: trace has fewer than two rows");
     return 0;
 }
 
@@ -96,7 +85,7 @@ static int add_trace_line(struct plot_figure *fig, int panel,
 {
     double *x = display_column(tr, xcol), *y = display_column(tr, ycol);
     int rc = x && y ? plot_add_line(fig, panel, label, x, y, tr->n, err, errlen)
-                    : fail(err, errlen, "figure: out of memory");
+                    : plot_error(err, errlen, "figure: out of memory");
     free(x);
     free(y);
     return rc;
@@ -172,7 +161,7 @@ struct plot_figure *fig_time_history(const struct trace *tr, unsigned panels,
     if (check_trace(tr, err, errlen) != 0)
         return NULL;
     if (n_panels == 0) {
-        fail(err, errlen, "figure: no time-history panel selected");
+        plot_error(err, errlen, "figure: no time-history panel selected");
         return NULL;
     }
     struct plot_figure *fig = plot_figure_new(n_panels, 0, 0, err, errlen);
@@ -192,7 +181,7 @@ static int add_curve(struct plot_figure *fig, const struct fig_curve *c,
                      int as_markers, const char *fallback_label, char *err, size_t errlen)
 {
     if (c->n > 0 && (!c->q || !c->p))
-        return fail(err, errlen, "figure: curve without data");
+        return plot_error(err, errlen, "figure: curve without data");
     double *q = malloc((c->n ? c->n : 1) * sizeof *q);
     double *p = malloc((c->n ? c->n : 1) * sizeof *p);
     int rc = -1;
@@ -205,7 +194,7 @@ static int add_curve(struct plot_figure *fig, const struct fig_curve *c,
         rc = as_markers ? plot_add_markers(fig, 0, label, q, p, c->n, err, errlen)
                         : plot_add_line(fig, 0, label, q, p, c->n, err, errlen);
     } else {
-        fail(err, errlen, "figure: out of memory");
+        plot_error(err, errlen, "figure: out of memory");
     }
     free(q);
     free(p);
@@ -237,7 +226,7 @@ struct plot_figure *fig_static_pq(const struct fig_curve *curves,
                                   size_t n_marks, const char *title, char *err, size_t errlen)
 {
     if (n_curves == 0 && !measured) {
-        fail(err, errlen, "figure: no p-Q curve given");
+        plot_error(err, errlen, "figure: no p-Q curve given");
         return NULL;
     }
     struct plot_figure *fig = plot_figure_new(1, 0, 0, err, errlen);
@@ -280,7 +269,7 @@ static struct plot_figure *trajectory(const struct trace *tr, double *x,
                                      : NULL;
     if (!fig) {
         if (!x || !y)
-            fail(err, errlen, "figure: out of memory");
+            plot_error(err, errlen, "figure: out of memory");
         free(x);
         free(y);
         return NULL;
@@ -343,7 +332,7 @@ struct plot_figure *fig_sweep(const struct trace *const *traces,
                               const char *title, char *err, size_t errlen)
 {
     if (n == 0 || !traces || (int)col < 0 || col >= TR_NCOL) {
-        fail(err, errlen, "figure: empty sweep or bad column");
+        plot_error(err, errlen, "figure: empty sweep or bad column");
         return NULL;
     }
     for (size_t i = 0; i < n; i++)
@@ -480,7 +469,7 @@ struct plot_figure *fig_step_response(const struct trace *tr,
     if (check_trace(tr, err, errlen) != 0)
         return NULL;
     if (!m) {
-        fail(err, errlen, "figure: no metrics");
+        plot_error(err, errlen, "figure: no metrics");
         return NULL;
     }
     int has_overshoot = isfinite(m->p_peak) && isfinite(m->p_settled) && isfinite(m->t_peak);
@@ -510,7 +499,7 @@ int fig_write(const struct plot_figure *fig, const char *path,
 {
     char csv[4096];
     if (plot_csv_path(path, csv, sizeof csv) != 0)
-        return fail(err, errlen, "%s: path too long", path);
+        return plot_error(err, errlen, "%s: path too long", path);
     if (plot_render(fig, path, opts, NULL, err, errlen) != 0)
         return -1;
     return plot_write_csv(fig, csv, err, errlen);

@@ -8,7 +8,7 @@
 #define PRV_RENDER_FIGURES_H
 
 #include "analysis/metrics.h"
-#include "render/plot.h"
+#include "plot/plot.h"
 #include "solver/trace.h"
 
 /* Panels of a time history, stacked in this order, sharing t [ms]. */

@@ -5,7 +5,7 @@
  * the best score any candidate of that (q, k, z) could still reach. The
  * paper's skip factor j is fixed at 1 so that every step is q·10^z: steps
  * such as 6 or 8 (j = 2) are not wanted on engineering axes. */
-#include "render/ticks.h"
+#include "plot/ticks.h"
 
 #include <math.h>
 #include <stdio.h>

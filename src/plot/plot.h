@@ -21,8 +21,8 @@
  *
  * Errors: functions returning int give 0, or -1 with a message in err
  * (err may be NULL). */
-#ifndef PRV_RENDER_PLOT_H
-#define PRV_RENDER_PLOT_H
+#ifndef PRV_PLOT_H
+#define PRV_PLOT_H
 
 #include <stddef.h>
 

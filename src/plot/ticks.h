@@ -8,8 +8,8 @@
  *
  * Every tick is an integer multiple of step, and step = q·10^k·j with q in Q
  * (j = 1 for all but very sparse labelings). */
-#ifndef PRV_RENDER_TICKS_H
-#define PRV_RENDER_TICKS_H
+#ifndef PRV_PLOT_TICKS_H
+#define PRV_PLOT_TICKS_H
 
 #include <stddef.h>
 

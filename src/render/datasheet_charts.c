@@ -1,0 +1,396 @@
+/* datasheet_charts.c — the charts of a datasheet (datasheet_charts.h).
+ *
+ * Inputs are SI (struct datasheet); the charts show bar, L/min, ms. */
+#include "render/datasheet_charts.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/atomic.h"
+#include "plot/plot_error.h"
+#include "render/datasheet_page.h"
+#include "render/figures.h"
+
+/* The smallest 1, 2 or 5 × 10^k multiple of half a decade at or above v. */
+static double round_up(double v)
+{
+    if (!(v > 0))
+        return 1.0;
+    double step = pow(10.0, floor(log10(v))) / 2.0;
+    return ceil(v / step - 1e-9) * step;
+}
+
+static void setting_label(const struct datasheet *ds, int i, char *buf, size_t len)
+{
+    snprintf(buf, len, "setting %.0f bar", ds->set[i].p_setting * DSDOC_BAR_PER_PA);
+}
+
+/* ---- Each chart ----------------------------------------------------------------- */
+
+static const char *const chart_names[DSDOC_N_CHARTS] = {
+    [DSDOC_PQ] = "pq", [DSDOC_CRACKING] = "cracking", [DSDOC_MINIMUM] = "minimum",
+    [DSDOC_STEP] = "step", [DSDOC_STABILITY] = "stability",
+};
+
+const char *dsdoc_chart_name(enum dsdoc_chart chart)
+{
+    return (int)chart >= 0 && chart < DSDOC_N_CHARTS ? chart_names[chart] : "?";
+}
+
+/* Every chart has the size of its slot on the page, so the PNG and the
+ * PDF show the same layout. */
+static struct plot_figure *new_chart(int n_panels, const char *title, const char *xlabel,
+                                     char *err, size_t errlen)
+{
+    double w_mm = (DSDOC_PAGE_W - 2 * DSDOC_MARGIN_X) / DSDOC_PT_PER_MM;
+    double h_mm = DSDOC_CHART_H / DSDOC_PT_PER_MM;
+    struct plot_figure *fig = plot_figure_new(n_panels, w_mm, h_mm, err, errlen);
+    if (fig && (plot_set_title(fig, title, err, errlen) != 0 ||
+                plot_set_xlabel(fig, xlabel, err, errlen) != 0)) {
+        plot_figure_free(fig);
+        return NULL;
+    }
+    return fig;
+}
+
+/* A one-panel chart against the flow, Q from zero to the rated flow. */
+static struct plot_figure *new_flow_chart(const struct datasheet *ds, const char *title,
+                                          const char *ylabel, char *err, size_t errlen)
+{
+    struct plot_figure *fig = new_chart(1, title, "Q [L/min]", err, errlen);
+    if (!fig)
+        return NULL;
+    if (plot_set_ylabel(fig, 0, ylabel, err, errlen) != 0) {
+        plot_figure_free(fig);
+        return NULL;
+    }
+    plot_set_xrange(fig, 0.0, round_up(ds->Q_rated * DSDOC_LPM_PER_SI));
+    return fig;
+}
+
+static struct plot_figure *finish(struct plot_figure *fig, int rc)
+{
+    if (rc == 0)
+        return fig;
+    plot_figure_free(fig);
+    return NULL;
+}
+
+/* p1 [bar] against Q [L/min] of a static curve. */
+static int add_pq_line(struct plot_figure *fig, const struct static_curve *c,
+                       const char *label, double *p_top, char *err, size_t errlen)
+{
+    double q[DATASHEET_N_CURVE], p[DATASHEET_N_CURVE];
+    size_t n = c->n < DATASHEET_N_CURVE ? c->n : DATASHEET_N_CURVE;
+    for (size_t i = 0; i < n; i++) {
+        q[i] = c->pts[i].Q * DSDOC_LPM_PER_SI;
+        p[i] = c->pts[i].p1 * DSDOC_BAR_PER_PA;
+        *p_top = fmax(*p_top, p[i]);
+    }
+    return plot_add_line(fig, 0, label, q, p, n, err, errlen);
+}
+
+static struct plot_figure *chart_pq(const struct datasheet *ds, char *err, size_t errlen)
+{
+    struct plot_figure *fig = new_flow_chart(ds, "Inlet pressure against flow, at each setting",
+                                             "p<sub>1</sub> [bar]", err, errlen);
+    if (!fig)
+        return NULL;
+    int rc = 0;
+    double top = 0.0;
+    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
+        char label[64];
+        setting_label(ds, i, label, sizeof label);
+        rc = add_pq_line(fig, &ds->set[i].curve, label, &top, err, errlen);
+    }
+    /* Catalogue style: both axes from zero; a quarter on top for the legend. */
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.25));
+    return finish(fig, rc);
+}
+
+static struct plot_figure *chart_minimum(const struct datasheet *ds, char *err,
+                                         size_t errlen)
+{
+    struct plot_figure *fig = new_flow_chart(ds, "Minimum settable pressure against flow",
+                                             "p<sub>1, min</sub> [bar]", err, errlen);
+    if (!fig)
+        return NULL;
+    double top = 0.0;
+    int rc = add_pq_line(fig, &ds->minimum, "pilot spring relaxed (x<sub>0</sub> = 0)", &top,
+                         err, errlen);
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.15));
+    return finish(fig, rc);
+}
+
+/* One quantity of the cracking sweep against the setting, in bar. */
+static int add_sweep_line(struct plot_figure *fig, int panel, const struct datasheet *ds,
+                          const char *label, double (*value)(const struct datasheet_crack *),
+                          char *err, size_t errlen)
+{
+    double x[DATASHEET_N_SWEEP], y[DATASHEET_N_SWEEP];
+    for (int i = 0; i < DATASHEET_N_SWEEP; i++) {
+        x[i] = ds->sweep[i].p_setting * DSDOC_BAR_PER_PA;
+        y[i] = value(&ds->sweep[i]) * DSDOC_BAR_PER_PA;
+    }
+    return plot_add_line(fig, panel, label, x, y, DATASHEET_N_SWEEP, err, errlen);
+}
+
+static double pilot_crack(const struct datasheet_crack *c) { return c->p_crack_pilot; }
+static double main_crack(const struct datasheet_crack *c) { return c->p_crack_main; }
+static double rated(const struct datasheet_crack *c) { return c->p_rated; }
+static double override(const struct datasheet_crack *c) { return c->p_override; }
+static double main_over_pilot(const struct datasheet_crack *c)
+{
+    return c->p_crack_main - c->p_crack_pilot;
+}
+
+static struct plot_figure *chart_cracking(const struct datasheet *ds, char *err,
+                                          size_t errlen)
+{
+    struct plot_figure *fig =
+        new_chart(2, "Cracking pressures and pressure override against the setting",
+                  "setting (pilot cracking pressure) [bar]", err, errlen);
+    if (!fig)
+        return NULL;
+    char rated_label[96];
+    snprintf(rated_label, sizeof rated_label, "at the rated flow, %.4g L/min",
+             ds->Q_rated * DSDOC_LPM_PER_SI);
+    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
+    if (rc == 0)
+        rc = plot_set_ylabel(fig, 1, "Δp [bar]", err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 0, ds, "pilot cracks", pilot_crack, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 0, ds, "main stage cracks", main_crack, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 0, ds, rated_label, rated, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 1, ds, "override: at the rated flow minus pilot cracking",
+                            override, err, errlen);
+    if (rc == 0)
+        rc = add_sweep_line(fig, 1, ds, "main cracking minus pilot cracking", main_over_pilot,
+                            err, errlen);
+    double top = 0.0, dp_top = 0.0;
+    for (int i = 0; i < DATASHEET_N_SWEEP; i++) {
+        top = fmax(top, ds->sweep[i].p_rated * DSDOC_BAR_PER_PA);
+        dp_top = fmax(dp_top, ds->sweep[i].p_override * DSDOC_BAR_PER_PA);
+    }
+    double last_setting = ds->sweep[DATASHEET_N_SWEEP - 1].p_setting * DSDOC_BAR_PER_PA;
+    plot_set_xrange(fig, 0.0, round_up(last_setting));
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.1));
+    plot_set_yrange(fig, 1, 0.0, round_up(dp_top * 1.6));
+    return finish(fig, rc);
+}
+
+/* The time the step chart shows: twice the longest settling time and three
+ * times the latest peak, so every rise and its ringing are in view; the
+ * whole run when no setting has either. */
+static double step_window(const struct datasheet *ds)
+{
+    double t_end = 0.0, wanted = 0.0;
+    for (int i = 0; i < ds->n_settings; i++) {
+        const struct trace *tr = &ds->set[i].step.sim.trace;
+        const struct metrics *m = &ds->set[i].step.metrics;
+        if (tr->n > 0)
+            t_end = fmax(t_end, tr->col[TR_T][tr->n - 1]);
+        if (isfinite(m->t_settle))
+            wanted = fmax(wanted, 2.0 * m->t_settle);
+        if (isfinite(m->t_peak))
+            wanted = fmax(wanted, 3.0 * m->t_peak);
+    }
+    if (wanted <= 0.0)
+        return t_end;
+    return fmin(t_end, round_up(wanted * DSDOC_MS_PER_S) / DSDOC_MS_PER_S);
+}
+
+static int add_step_line(struct plot_figure *fig, const struct trace *tr, double t_show,
+                         const char *label, char *err, size_t errlen)
+{
+    size_t n = 0;
+    while (n < tr->n && tr->col[TR_T][n] <= t_show * (1.0 + 1e-9))
+        n++;
+    double *t = malloc((n ? n : 1) * sizeof *t), *p = malloc((n ? n : 1) * sizeof *p);
+    int rc = -1;
+    if (t && p) {
+        for (size_t i = 0; i < n; i++) {
+            t[i] = tr->col[TR_T][i] * DSDOC_MS_PER_S;
+            p[i] = tr->col[TR_P1][i] * DSDOC_BAR_PER_PA;
+        }
+        rc = plot_add_line(fig, 0, label, t, p, n, err, errlen);
+    } else {
+        plot_error(err, errlen, "out of memory");
+    }
+    free(t);
+    free(p);
+    return rc;
+}
+
+static struct plot_figure *chart_step(const struct datasheet *ds, char *err, size_t errlen)
+{
+    char title[128];
+    snprintf(title, sizeof title, "Step response: flow step 0 → %.4g L/min at t = 0",
+             ds->Q_rated * DSDOC_LPM_PER_SI);
+    struct plot_figure *fig = new_chart(1, title, "t [ms]", err, errlen);
+    if (!fig)
+        return NULL;
+    int rc = plot_set_ylabel(fig, 0, "p<sub>1</sub> [bar]", err, errlen);
+    double t_show = step_window(ds), top = 0.0;
+    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
+        char label[64];
+        setting_label(ds, i, label, sizeof label);
+        rc = add_step_line(fig, &ds->set[i].step.sim.trace, t_show, label, err, errlen);
+        top = fmax(top, ds->set[i].step.metrics.p_peak * DSDOC_BAR_PER_PA);
+        top = fmax(top, ds->set[i].step.metrics.p_settled * DSDOC_BAR_PER_PA);
+    }
+    plot_set_xrange(fig, 0.0, t_show * DSDOC_MS_PER_S);
+    plot_set_yrange(fig, 0, 0.0, round_up(top * 1.12));
+    return finish(fig, rc);
+}
+
+/* Lowest ζ on the chart, for the extent of the chatter band. */
+static double lowest_zeta(const struct datasheet *ds, int *i_min, int *k_min)
+{
+    double lo = INFINITY;
+    for (int i = 0; i < ds->n_settings; i++)
+        for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+            if (ds->set[i].stab[k].zeta < lo) {
+                lo = ds->set[i].stab[k].zeta;
+                *i_min = i;
+                *k_min = k;
+            }
+    return lo;
+}
+
+static double highest_zeta(const struct datasheet *ds)
+{
+    double hi = -INFINITY;
+    for (int i = 0; i < ds->n_settings; i++)
+        for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+            if (isfinite(ds->set[i].stab[k].zeta))
+                hi = fmax(hi, ds->set[i].stab[k].zeta);
+    return hi;
+}
+
+/* The point of setting i that a chatter label points at: the chattering
+ * flow nearest to slot (j + 1) / (m + 1) of the axis, so that m labels
+ * spread along it; -1 when the setting never chatters. */
+static int chatter_point(const struct datasheet *ds, int i, int j, int m)
+{
+    int want = (j + 1) * DATASHEET_N_FLOWS / (m + 1), best = -1;
+    for (int k = 0; k < DATASHEET_N_FLOWS; k++)
+        if (ds->set[i].stab[k].chatter && (best < 0 || abs(k - want) < abs(best - want)))
+            best = k;
+    return best;
+}
+
+/* "chatter, 250 bar" in the lower part of the band, with an arrow to each
+ * setting's line where it chatters. The offset is in mm: the data height
+ * is turned into mm with the panel's approximate height. */
+static int mark_chatter(struct plot_figure *fig, const struct datasheet *ds, double band_lo,
+                        double top, char *err, size_t errlen)
+{
+    int m = 0;
+    for (int i = 0; i < ds->n_settings; i++)
+        m += chatter_point(ds, i, 0, 1) >= 0;
+    double panel_mm = 0.72 * DSDOC_CHART_H / DSDOC_PT_PER_MM;
+    double mm_per_zeta = panel_mm / (top - band_lo);
+    for (int i = 0, j = 0; i < ds->n_settings; i++) {
+        int k = chatter_point(ds, i, j, m);
+        if (k < 0)
+            continue;
+        double zeta = ds->set[i].stab[k].zeta;
+        zeta = isfinite(zeta) ? zeta : 0.0;
+        char text[96];
+        snprintf(text, sizeof text, "chatter, %.0f bar", ds->set[i].p_setting * DSDOC_BAR_PER_PA);
+        double dy_mm = (0.6 * band_lo - zeta) * mm_per_zeta;
+        if (plot_add_arrow(fig, 0, ds->flows[k] * DSDOC_LPM_PER_SI, zeta, 6.0, dy_mm, text, err,
+                           errlen) != 0)
+            return -1;
+        j++;
+    }
+    return 0;
+}
+
+static struct plot_figure *chart_stability(const struct datasheet *ds, char *err,
+                                           size_t errlen)
+{
+    struct plot_figure *fig = new_flow_chart(ds, "Damping ratio of the least-damped mode "
+                                                 "(linearised at each steady state)",
+                                             "ζ [–]", err, errlen);
+    if (!fig)
+        return NULL;
+    int i_min = 0, k_min = 0;
+    double lo = lowest_zeta(ds, &i_min, &k_min);
+    double band_lo = -0.1;
+    if (isfinite(lo) && lo < -0.05)
+        band_lo = -round_up(-1.3 * lo);
+    int rc = plot_add_hband(fig, 0, "ζ ≤ 0: chatter", band_lo, 0.0, err, errlen);
+    for (int i = 0; rc == 0 && i < ds->n_settings; i++) {
+        double q[DATASHEET_N_FLOWS], z[DATASHEET_N_FLOWS];
+        for (int k = 0; k < DATASHEET_N_FLOWS; k++) {
+            q[k] = ds->flows[k] * DSDOC_LPM_PER_SI;
+            z[k] = ds->set[i].stab[k].zeta;
+        }
+        char label[64];
+        setting_label(ds, i, label, sizeof label);
+        rc = plot_add_line(fig, 0, label, q, z, DATASHEET_N_FLOWS, err, errlen);
+    }
+    /* Head room above the lines for the legend of every setting. */
+    double top = round_up(fmax(highest_zeta(ds), 0.05) * 1.6);
+    if (rc == 0)
+        rc = mark_chatter(fig, ds, band_lo, top, err, errlen);
+    plot_set_yrange(fig, 0, band_lo, top);
+    return finish(fig, rc);
+}
+
+struct plot_figure *dsdoc_chart(const struct datasheet *ds, enum dsdoc_chart chart,
+                                char *err, size_t errlen)
+{
+    if (ds->n_settings < 1) {
+        plot_error(err, errlen, "datasheet: no settings");
+        return NULL;
+    }
+    switch (chart) {
+    case DSDOC_PQ: return chart_pq(ds, err, errlen);
+    case DSDOC_CRACKING: return chart_cracking(ds, err, errlen);
+    case DSDOC_MINIMUM: return chart_minimum(ds, err, errlen);
+    case DSDOC_STEP: return chart_step(ds, err, errlen);
+    case DSDOC_STABILITY: return chart_stability(ds, err, errlen);
+    default: break;
+    }
+    plot_error(err, errlen, "datasheet: no chart %d", (int)chart);
+    return NULL;
+}
+
+/* ---- Files ---------------------------------------------------------------------- */
+
+/* PNG with its CSV, and SVG: DIR/STEM-CHART.*. */
+static int write_chart(const char *dir, const char *stem, const struct datasheet *ds,
+                       enum dsdoc_chart chart, char *err, size_t errlen)
+{
+    struct plot_figure *fig = dsdoc_chart(ds, chart, err, errlen);
+    if (!fig)
+        return -1;
+    char png[4096], svg[4096];
+    snprintf(png, sizeof png, "%s/%s-%s.png", dir, stem, dsdoc_chart_name(chart));
+    snprintf(svg, sizeof svg, "%s/%s-%s.svg", dir, stem, dsdoc_chart_name(chart));
+    int rc = fig_write(fig, png, NULL, err, errlen);
+    if (rc == 0)
+        rc = plot_render(fig, svg, NULL, NULL, err, errlen);
+    plot_figure_free(fig);
+    return rc;
+}
+
+int dsdoc_write_charts(const char *dir, const char *stem, const struct datasheet *ds,
+                       char *err, size_t errlen)
+{
+    if (atomic_mkdirs(dir) != 0)
+        return plot_error(err, errlen, "%s: cannot create: %s", dir, strerror(errno));
+    for (int c = 0; c < DSDOC_N_CHARTS; c++)
+        if (write_chart(dir, stem, ds, (enum dsdoc_chart)c, err, errlen) != 0)
+            return -1;
+    return 0;
+}
