@@ -3,7 +3,7 @@
  * Everything happens in a mkdtemp folder under /tmp, removed at the end unless
  * FIGDIFF_KEEP is set in the environment (then its path is printed). */
 #include "harness.h"
-#include "render/figdiff.h"
+#include "figdiff/figdiff.h"
 
 #include <cairo.h>
 #include <dirent.h>

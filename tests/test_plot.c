@@ -4,7 +4,7 @@
  * $PRV_PLOT_DIR when set (kept, for looking at the figures). */
 #include "harness.h"
 #include "render/figures.h"
-#include "render/plot.h"
+#include "plot/plot.h"
 
 #include <cairo.h>
 #include <stdlib.h>

@@ -1,6 +1,6 @@
 /* test_ticks.c — extended Wilkinson tick selection and tick label format. */
 #include "harness.h"
-#include "render/ticks.h"
+#include "plot/ticks.h"
 
 #include <string.h>
 
