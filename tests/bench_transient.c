@@ -29,6 +29,13 @@ static int bench(struct case_def *cd, const char *label)
     double times[REPEATS];
     struct sim_stats st = {0};
     char err[1024];
+    /* One run first, untimed: page faults and caches are not the solver's. */
+    struct transient warm;
+    if (transient_run(cd, &warm, err, sizeof err) != TRANSIENT_OK) {
+        fprintf(stderr, "bench: %s\n", err);
+        return -1;
+    }
+    transient_free(&warm);
     for (int i = 0; i < REPEATS; i++) {
         struct transient tr;
         double t0 = now_s();
