@@ -26,6 +26,14 @@ static const char usage[] =
     "\n"
     "exit codes: 0 ok, 1 bad input, 2 solver failure\n";
 
+static const struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+} commands[] = {
+    {"run", cmd_run},           {"params", cmd_params},   {"calibrate", cmd_calibrate},
+    {"datasheet", cmd_datasheet}, {"report", cmd_report}, {"figdiff", figdiff_main},
+};
+
 int main(int argc, char **argv)
 {
     /* GSL's default handler aborts; prvsim checks every status itself. */
@@ -43,18 +51,9 @@ int main(int argc, char **argv)
         printf("prv %s\n", PRV_VERSION);
         return 0;
     }
-    if (!strcmp(cmd, "run"))
-        return cmd_run(argc - 1, argv + 1);
-    if (!strcmp(cmd, "params"))
-        return cmd_params(argc - 1, argv + 1);
-    if (!strcmp(cmd, "calibrate"))
-        return cmd_calibrate(argc - 1, argv + 1);
-    if (!strcmp(cmd, "datasheet"))
-        return cmd_datasheet(argc - 1, argv + 1);
-    if (!strcmp(cmd, "report"))
-        return cmd_report(argc - 1, argv + 1);
-    if (!strcmp(cmd, "figdiff"))
-        return figdiff_main(argc - 1, argv + 1);
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(cmd, commands[i].name))
+            return commands[i].run(argc - 1, argv + 1);
     fprintf(stderr, "prv: unknown command '%s'\n\n%s", cmd, usage);
     return 1;
 }

@@ -116,29 +116,50 @@ static int body_rows(struct report_buf *out, struct report_inputs *in, char **ca
     return 0;
 }
 
+/* The cases of a block and room for its columns, which both tables need. */
+struct case_list {
+    char *store;                  /* the cases field, cut into names */
+    char *cases[REPORT_LIST_MAX];
+    int n_cases;
+    struct column *cols;
+};
+
+static int case_list_open(const struct report_block *b, struct report_inputs *in,
+                          struct case_list *cl, struct report_err *e)
+{
+    const struct report_field *cf = report_block_get(b, "cases");
+    cl->store = malloc(cf ? strlen(cf->value) + 1 : 1);
+    cl->cols = malloc(REPORT_LIST_MAX * sizeof *cl->cols);
+    if (!cl->store || !cl->cols) {
+        report_fail(e, b->line, "out of memory");
+        return -1;
+    }
+    cl->n_cases = read_cases(b, in, cl->store, cl->cases, e);
+    return cl->n_cases < 0 ? -1 : 0;
+}
+
+static void case_list_close(struct case_list *cl)
+{
+    free(cl->store);
+    free(cl->cols);
+}
+
 int report_table_html(const struct report_block *b, struct report_inputs *in,
                       struct report_buf *out, struct report_err *e)
 {
-    const struct report_field *cf = report_block_get(b, "cases");
-    char *store = malloc(cf ? strlen(cf->value) + 1 : 1), *cases[REPORT_LIST_MAX];
-    struct column *cols = malloc(REPORT_LIST_MAX * sizeof *cols);
+    struct case_list cl;
     int rc = -1;
-    if (!store || !cols) {
-        report_fail(e, b->line, "out of memory");
-        goto done;
+    if (case_list_open(b, in, &cl, e) == 0) {
+        int n_cols = read_columns(b, cl.cols, e);
+        if (n_cols >= 0) {
+            const struct report_field *colf = report_block_get(b, "columns");
+            report_buf_add(out, "<table class=\"metrics\">\n");
+            header_row(out, cl.cols, n_cols);
+            rc = body_rows(out, in, cl.cases, cl.n_cases, cl.cols, n_cols, colf->line, e);
+            report_buf_add(out, "</table>\n");
+        }
     }
-    int n_cases = read_cases(b, in, store, cases, e);
-    int n_cols = n_cases < 0 ? -1 : read_columns(b, cols, e);
-    if (n_cols < 0)
-        goto done;
-    const struct report_field *colf = report_block_get(b, "columns");
-    report_buf_add(out, "<table class=\"metrics\">\n");
-    header_row(out, cols, n_cols);
-    rc = body_rows(out, in, cases, n_cases, cols, n_cols, colf->line, e);
-    report_buf_add(out, "</table>\n");
-done:
-    free(store);
-    free(cols);
+    case_list_close(&cl);
     return rc;
 }
 
@@ -198,30 +219,23 @@ static void solver_libraries(struct report_buf *out, struct report_inputs *in, c
 int report_solver_html(const struct report_block *b, struct report_inputs *in,
                        struct report_buf *out, struct report_err *e)
 {
-    const struct report_field *cf = report_block_get(b, "cases");
-    char *store = malloc(cf ? strlen(cf->value) + 1 : 1), *cases[REPORT_LIST_MAX];
-    struct column *cols = malloc(REPORT_LIST_MAX * sizeof *cols);
+    struct case_list cl;
     int rc = -1;
-    if (!store || !cols) {
-        report_fail(e, b->line, "out of memory");
-        goto done;
+    if (case_list_open(b, in, &cl, e) == 0) {
+        const struct report_field *cf = report_block_get(b, "cases");
+        int n_cols = solver_columns(report_inputs_metrics(in, cl.cases[0], NULL, 0), cl.cols);
+        if (n_cols == 0) {
+            report_fail(e, cf->line, "prv solver: case '%s' has no \"solver\" statistics",
+                        cl.cases[0]);
+        } else {
+            report_buf_add(out, "<table class=\"metrics solver\">\n");
+            solver_header(out, cl.cols, n_cols);
+            rc = body_rows(out, in, cl.cases, cl.n_cases, cl.cols, n_cols, cf->line, e);
+            report_buf_add(out, "</table>\n");
+            if (rc == 0)
+                solver_libraries(out, in, cl.cases, cl.n_cases);
+        }
     }
-    int n_cases = read_cases(b, in, store, cases, e);
-    if (n_cases < 0)
-        goto done;
-    int n_cols = solver_columns(report_inputs_metrics(in, cases[0], NULL, 0), cols);
-    if (n_cols == 0) {
-        report_fail(e, cf->line, "prv solver: case '%s' has no \"solver\" statistics", cases[0]);
-        goto done;
-    }
-    report_buf_add(out, "<table class=\"metrics solver\">\n");
-    solver_header(out, cols, n_cols);
-    rc = body_rows(out, in, cases, n_cases, cols, n_cols, cf->line, e);
-    report_buf_add(out, "</table>\n");
-    if (rc == 0)
-        solver_libraries(out, in, cases, n_cases);
-done:
-    free(store);
-    free(cols);
+    case_list_close(&cl);
     return rc;
 }
