@@ -48,7 +48,8 @@ CHECK_STAMPS := $(CASE_NAMES:%=$(BUILD)/stamps/check/%) \
   $(SHEET_NAMES:%=$(BUILD)/stamps/check/datasheet-%)
 
 # Figure CSVs are compared column by column with tolerances derived from the
-# solver's (README, "Figure regression"): 1000 x atol_p for pressures, ...
+# solver's (README, "Figure regression"): 100 x atol_p for pressures, 1000 x
+# atol_x and atol_v for openings and velocities, 1000 x rtol.
 FIG_TOLERANCES := --rms 1 --rtol 1e-4 --atol '[bar]=1e-3' --atol '[mm]=1e-4' \
   --atol '[L/min]=1e-3' --atol '[m/s]=1e-4' --atol '[ms]=1e-6' --atol '[%]=1e-3'
 
