@@ -23,7 +23,7 @@
 #include "analysis/claim.h"
 #include "io/case.h"
 
-#define CAL_MAX_PARAMS 8
+#define CAL_MAX_PARAMS 12
 #define CAL_MAX_RUNS 16
 #define CAL_MAX_TARGETS 32
 
