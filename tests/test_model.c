@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "io/case.h"
 #include "model/input.h"
 #include "model/params.h"
 #include "model/units.h"
@@ -54,6 +55,7 @@ static void test_param_table(struct tally *t)
             CHECK(t, tab[i].def >= tab[i].min && tab[i].def <= tab[i].max,
                   "%s: default outside its range", tab[i].name);
     }
+    CHECK(t, n <= CASE_PARAMS_MAX, "%zu parameters, room for %d in a case", n, CASE_PARAMS_MAX);
     struct case_params cp;
     params_defaults(&cp);
     CHECK_NEAR(t, cp.valve.d_m, 14e-3, 1e-15, "default d_m (T1)");

@@ -290,7 +290,7 @@ static int is_setting_key(const struct param_def *d)
 struct apply_state {
     const char *file;
     int allow_sweep;
-    int seen_line[128];
+    int seen_line[CASE_PARAMS_MAX];
     const struct param_def *setting_key;
     int setting_line;
 };

@@ -19,6 +19,7 @@
 #include "model/params.h"
 
 #define CASE_PATH_MAX 1024
+#define CASE_PARAMS_MAX 128 /* room for the parameter table's entries */
 #define CASE_SWEEP_MAX 16
 
 enum case_run { RUN_TRANSIENT, RUN_STATIC };
@@ -43,8 +44,8 @@ struct case_def {
     enum case_run run;              /* what to run */
     char title[256];
     struct case_params params;
-    struct param_origin origin[128]; /* by index in the parameter table */
-    unsigned char calibrated[128];   /* 1 where [valve] calibrated lists it */
+    struct param_origin origin[CASE_PARAMS_MAX]; /* by index in the parameter table */
+    unsigned char calibrated[CASE_PARAMS_MAX];   /* 1 where [valve] calibrated lists it */
     struct case_sweep sweep;
 };
 
