@@ -74,6 +74,8 @@ static const struct bad_case bad_cases[] = {
     {"syntax", "[main]\nthis line has no equals sign\n", {"bad.ini:4:", "syntax error", ""}},
     {"p_set out of reach", "[setting]\np_set = 1 bar\n",
      {"bad.ini", "[setting]", "below the lowest pressure"}},
+    {"static sweep", "run = static\n[spool]\nh = 0.04 mm, 0.06 mm\n",
+     {"bad.ini:5:", "[spool] h", "does not sweep"}},
     {"beyond the spring", "[setting]\np_crack = 500 bar\n",
      {"bad.ini", "x0 = 15.81 mm", "beyond the spring's range x0_max = 12 mm"}},
 };

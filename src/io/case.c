@@ -457,6 +457,10 @@ static int check_consistency(const struct case_def *cd, char *err, size_t errlen
                  v->d_s * 1e3, v->d_p * 1e3);
         return origin_error(cd, "d_s", msg, err, errlen);
     }
+    if (cd->run == RUN_STATIC && cd->sweep.def)
+        return origin_error(cd, cd->sweep.def->name,
+                            "a static case solves one curve and does not sweep: list one value",
+                            err, errlen);
     const struct solver_params *s = &cd->params.solver;
     if (s->dt_out > s->t_end) {
         snprintf(msg, sizeof msg, "%.4g ms is longer than t_end = %.4g ms",
