@@ -240,6 +240,32 @@ static void test_tolerance_refinement(struct tally *t, struct case_def *cd,
     cd->params.solver = saved;
 }
 
+/* model.md: the transition pressure of r(dp) "must not change any result
+ * visibly": a tenth of it moves p1 by less than 1 mbar at every grid time. */
+static void test_smoothing_invisible(struct tally *t, struct case_def *cd,
+                                     const struct transient *tr)
+{
+    double saved = cd->params.solver.dp_t;
+    cd->params.solver.dp_t = saved / 10;
+    struct transient sharp;
+    char err[1024];
+    CHECK(t, transient_run(cd, &sharp, err, sizeof err) == TRANSIENT_OK, "%s", err);
+    const struct trace *a = &tr->sim.trace, *b = &sharp.sim.trace;
+    double worst = 0.0;
+    size_t j = 0;
+    for (size_t i = 0; i < a->n; i++) {
+        if (a->is_event[i])
+            continue;
+        while (j < b->n && (b->is_event[j] || b->col[TR_T][j] < a->col[TR_T][i]))
+            j++;
+        if (j < b->n)
+            worst = fmax(worst, fabs(a->col[TR_P1][i] - b->col[TR_P1][j]));
+    }
+    CHECK(t, worst < 1e2, "dp_t / 10 moves p1 by %.3g bar", worst * 1e-5);
+    transient_free(&sharp);
+    cd->params.solver.dp_t = saved;
+}
+
 int main(void)
 {
     struct tally t = {0};
@@ -256,6 +282,7 @@ int main(void)
         test_set_pressure(&t, cd, &tr);
         test_against_gsl(&t, cd, &tr);
         test_tolerance_refinement(&t, cd, &tr);
+        test_smoothing_invisible(&t, cd, &tr);
     }
     transient_free(&tr);
     free(cd);
