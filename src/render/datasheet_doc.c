@@ -477,13 +477,22 @@ static double static_table(struct doc *d, double y)
     return h;
 }
 
-static int cracking_page(struct doc *d, char *err, size_t errlen)
+/* A page of one chart, its table below, and a note below that. */
+static int chart_page(struct doc *d, enum dsdoc_chart chart,
+                      double (*table)(struct doc *d, double y), const char *text, char *err,
+                      size_t errlen)
 {
     double y = page_header(d);
-    if (draw_chart(d, d->ds, DSDOC_CRACKING, y, err, errlen) != 0)
+    if (draw_chart(d, d->ds, chart, y, err, errlen) != 0)
         return -1;
     y += DSDOC_CHART_H + 10;
-    y += static_table(d, y) + 4;
+    y += table(d, y) + 4;
+    note(d, y, text);
+    return 0;
+}
+
+static int cracking_page(struct doc *d, char *err, size_t errlen)
+{
     char text[512];
     snprintf(text, sizeof text,
              "The pilot cracks at its setting, at zero flow. The main stage cracks when the "
@@ -491,8 +500,7 @@ static int cracking_page(struct doc *d, char *err, size_t errlen)
              "(k<sub>m</sub> y<sub>0</sub> / A<sub>m</sub>). Pressure override: inlet "
              "pressure at the rated flow (%.4g L/min) minus the pilot cracking pressure.",
              d->ds->Q_rated * DSDOC_LPM_PER_SI);
-    note(d, y, text);
-    return 0;
+    return chart_page(d, DSDOC_CRACKING, static_table, text, err, errlen);
 }
 
 static double metrics_table(struct doc *d, double y)
@@ -529,12 +537,7 @@ static double metrics_table(struct doc *d, double y)
 
 static int step_page(struct doc *d, char *err, size_t errlen)
 {
-    double y = page_header(d);
-    if (draw_chart(d, d->ds, DSDOC_STEP, y, err, errlen) != 0)
-        return -1;
-    y += DSDOC_CHART_H + 10;
-    y += metrics_table(d, y) + 4;
-    note(d, y, "Measures of the step response (the paper's Fig. 7), read from p<sub>1</sub>: "
+    return chart_page(d, DSDOC_STEP, metrics_table, "Measures of the step response (the paper's Fig. 7), read from p<sub>1</sub>: "
                "P<sub>o</sub> pressure increment (settled minus initial), P<sub>1</sub> "
                "overshoot above the settled pressure, T<sub>1</sub> peak time, T<sub>d</sub> "
                "period of the damped vibration, r<sub>d</sub> ratio of successive overshoots, "
@@ -542,8 +545,7 @@ static int step_page(struct doc *d, char *err, size_t errlen)
                "the main opening y is outside ±2 % of its step. ζ<sub>lin</sub>: damping ratio "
                "of the least-damped mode of the model linearised at the rated flow. A "
                "dash: the measure does not exist (no second peak, or not settled by the end "
-               "of the run).");
-    return 0;
+               "of the run).", err, errlen);
 }
 
 /* Least-damped point of one setting over the flows of the map. */
@@ -603,17 +605,11 @@ static double stability_table(struct doc *d, double y)
 
 static int stability_page(struct doc *d, char *err, size_t errlen)
 {
-    double y = page_header(d);
-    if (draw_chart(d, d->ds, DSDOC_STABILITY, y, err, errlen) != 0)
-        return -1;
-    y += DSDOC_CHART_H + 10;
-    y += stability_table(d, y) + 4;
-    note(d, y, "At each steady state the model is linearised with its analytic Jacobian, "
+    return chart_page(d, DSDOC_STABILITY, stability_table, "At each steady state the model is linearised with its analytic Jacobian, "
                "open poppets free; the eigenvalues λ of the active states give each mode's "
                "damping ratio ζ = −Re λ / |λ|. The line is the least-damped oscillatory "
                "mode. Where ζ ≤ 0 (or a real eigenvalue is positive) a small disturbance "
-               "grows: the valve chatters at that flow instead of settling.");
-    return 0;
+               "grows: the valve chatters at that flow instead of settling.", err, errlen);
 }
 
 /* ---- The document ------------------------------------------------------------------ */
