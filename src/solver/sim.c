@@ -257,6 +257,12 @@ static void clamp(double *v, double lo, double hi)
     if (*v > hi) *v = hi;
 }
 
+/* How far the integrated openings stand below 0 or past their strokes. */
+static double stroke_excess(const struct valve_model *vm, const double s[VALVE_NSTATE])
+{
+    return fmax(fmax(-s[S_Y], s[S_Y] - vm->p.y_max), fmax(-s[S_X], s[S_X] - vm->p.x_max));
+}
+
 int sim_apply_events(const struct valve_model *vm, const struct solver_params *sp,
                      const int fired[VALVE_NGUARD], double s[VALVE_NSTATE],
                      struct valve_modes *modes, int kinds_out[2])
@@ -323,8 +329,7 @@ static int record_row(struct sim_result *r, const struct valve_model *vm,
     memcpy(s, s_in, sizeof s);
     /* Rootfinding places a contact within its tolerance; show it at the seat,
      * and keep the largest such excess for the tests. */
-    r->stroke_excess = fmax(r->stroke_excess, fmax(fmax(-s[S_Y], s[S_Y] - vm->p.y_max),
-                                                   fmax(-s[S_X], s[S_X] - vm->p.x_max)));
+    r->stroke_excess = fmax(r->stroke_excess, stroke_excess(vm, s));
     clamp(&s[S_Y], 0.0, vm->p.y_max);
     clamp(&s[S_X], 0.0, vm->p.x_max);
     struct valve_flows q;
@@ -380,9 +385,7 @@ static int handle_root(struct loop *lp, double t, char *err, size_t errlen)
         return -1;
     double *s = N_VGetArrayPointer(lp->cv.state);
     const struct valve_model *vm = lp->ud.vm;
-    lp->res->stroke_excess = fmax(lp->res->stroke_excess,
-                                  fmax(fmax(-s[S_Y], s[S_Y] - vm->p.y_max),
-                                       fmax(-s[S_X], s[S_X] - vm->p.x_max)));
+    lp->res->stroke_excess = fmax(lp->res->stroke_excess, stroke_excess(vm, s));
     sim_apply_events(vm, lp->sp, roots, s, &lp->ud.modes, kinds);
     for (int pilot = 0; pilot < 2; pilot++)
         if (kinds[pilot] >= 0 && record_event(lp->res, t, pilot, kinds[pilot]) != 0)
