@@ -11,6 +11,7 @@
 
 #include "analysis/datasheet.h"
 #include "harness.h"
+#include "load.h"
 #include "io/atomic.h"
 #include "render/datasheet_doc.h"
 
@@ -26,18 +27,6 @@ const char *__lsan_default_suppressions(void)
     return "leak:libfontconfig.so\n";
 }
 
-static struct case_def *load_valve(struct tally *t, const char *path)
-{
-    struct case_def *cd = malloc(sizeof *cd);
-    char err[1024];
-    int rc = cd ? case_load_valve(path, cd, err, sizeof err) : -1;
-    CHECK(t, rc == 0, "%s: %s", path, cd ? err : "out of memory");
-    if (rc != 0) {
-        free(cd);
-        return NULL;
-    }
-    return cd;
-}
 
 /* A scratch folder of this run: /tmp/prv-test-datasheet-PID. */
 static void scratch(char *buf, size_t len, const char *leaf)

@@ -12,21 +12,10 @@
 #include "analysis/datasheet.h"
 #include "analysis/stability.h"
 #include "harness.h"
+#include "load.h"
 
 #define PAPER "cases/valves/paper.ini"
 
-static struct case_def *load_valve(struct tally *t, const char *path)
-{
-    struct case_def *cd = malloc(sizeof *cd);
-    char err[1024];
-    int rc = cd ? case_load_valve(path, cd, err, sizeof err) : -1;
-    CHECK(t, rc == 0, "%s: %s", path, cd ? err : "out of memory");
-    if (rc != 0) {
-        free(cd);
-        return NULL;
-    }
-    return cd;
-}
 
 /* ẍ + 2ζω ẋ + ω² x = 0 has λ = −ζω ± iω√(1 − ζ²); a triangular matrix has
  * its diagonal as eigenvalues. */

@@ -8,25 +8,14 @@
 
 #include "analysis/study.h"
 #include "harness.h"
+#include "load.h"
 
-static struct case_def *load(struct tally *t, const char *path, const char *const *sets, int n)
-{
-    struct case_def *cd = malloc(sizeof *cd);
-    char err[1024];
-    int rc = case_load(path, sets, n, cd, err, sizeof err);
-    CHECK(t, rc == 0, "%s: %s", path, err);
-    if (rc != 0) {
-        free(cd);
-        return NULL;
-    }
-    return cd;
-}
 
 /* The slow ramp through CVODE stays within 1 bar of the steady states at
  * every flow it passes; the curve's ends are worked by hand. */
 static void test_static(struct tally *t, const char *path)
 {
-    struct case_def *cd = load(t, path, NULL, 0);
+    struct case_def *cd = load_case(t, path, NULL, 0);
     if (!cd)
         return;
     struct study_static st;
@@ -69,7 +58,7 @@ static void test_static(struct tally *t, const char *path)
 /* Each member of a sweep is exactly the single run with that value set. */
 static void test_sweep(struct tally *t)
 {
-    struct case_def *cd = load(t, "cases/clearance-100bar.ini", NULL, 0);
+    struct case_def *cd = load_case(t, "cases/clearance-100bar.ini", NULL, 0);
     if (!cd)
         return;
     CHECK(t, cd->sweep.def && !strcmp(cd->sweep.def->name, "h") && cd->sweep.n == 3,
@@ -81,7 +70,7 @@ static void test_sweep(struct tally *t)
     CHECK(t, study_sweep_run(cd, &sw, err, sizeof err) == TRANSIENT_OK, "%s", err);
     CHECK(t, !strcmp(sw.names[0], "clearance-100bar-h-0.04mm"), "member name %s", sw.names[0]);
     const char *sets[] = {"h=0.06mm"};
-    struct case_def *single = load(t, "cases/transient-100bar.ini", sets, 1);
+    struct case_def *single = load_case(t, "cases/transient-100bar.ini", sets, 1);
     if (single && sw.n == 3) {
         struct transient tr;
         CHECK(t, transient_run(single, &tr, err, sizeof err) == TRANSIENT_OK, "%s", err);

@@ -11,22 +11,11 @@
 #include "analysis/steady.h"
 #include "analysis/transient.h"
 #include "harness.h"
+#include "load.h"
 #include "model/input.h"
 
 #define CASE_100 "cases/transient-100bar.ini"
 
-static struct case_def *load_case(struct tally *t, const char *path)
-{
-    struct case_def *cd = malloc(sizeof *cd);
-    char err[1024];
-    int rc = case_load(path, NULL, 0, cd, err, sizeof err);
-    CHECK(t, rc == 0, "%s", err);
-    if (rc != 0) {
-        free(cd);
-        return NULL;
-    }
-    return cd;
-}
 
 static size_t last_row(const struct trace *tr) { return tr->n - 1; }
 
@@ -270,7 +259,7 @@ int main(void)
 {
     struct tally t = {0};
     gsl_set_error_handler_off();
-    struct case_def *cd = load_case(&t, CASE_100);
+    struct case_def *cd = load_case(&t, CASE_100, NULL, 0);
     if (!cd)
         return tally_report(&t, "transient");
     struct transient tr;
