@@ -314,7 +314,7 @@ static char *read_out(const char *rel)
 {
     char path[512];
     path_in(path, sizeof path, rel);
-    return report_read_file(path, NULL);
+    return report_read_file(path, NULL, NULL, 0);
 }
 
 static int count(const char *hay, const char *needle)
@@ -470,6 +470,27 @@ static void fails(struct tally *t, const char *what, const char *source, int lin
     CHECK(t, !exists(out), "%s: a report was written", what);
 }
 
+/* A measures: list longer than the study table's buffer is refused; it was
+ * copied into the 1 kB buffer first (a stack overflow, found by
+ * fuzz_report; the input is in fuzz/regressions/report/). 20000 characters
+ * reach the return address, so the test crashed before the fix without
+ * sanitizers too. */
+static void too_many_measures(struct tally *t)
+{
+    static const char head[] = "```prv study\nstudy: tiny\nmeasures: zeta_lin";
+    size_t n = sizeof head - 1, len = n + 20000 + 6;
+    char *source = malloc(len);
+    if (!source)
+        return;
+    memcpy(source, head, n);
+    for (; n + 10 < len - 6; n += 10)
+        memcpy(source + n, ", zeta_lin", 10);
+    memcpy(source + n, "\n```\n", 6); /* with its NUL */
+    fails(t, "a long measures list", source, 3,
+          "prv study: expected measures: KEY, KEY, ... (at most 1023 characters)");
+    free(source);
+}
+
 static void test_errors(struct tally *t)
 {
     fails(t, "unknown key", "# T\n\nText\n\nvalue {{transient-100bar.nope_ms:%.1f}}\n", 5,
@@ -511,6 +532,14 @@ static void test_errors(struct tally *t)
           "the summary has no measure 'nope_ms'");
     fails(t, "missing valve file", "```prv params\nvalve: valves/none.ini\n```\n", 2,
           "prv params");
+    /* Only a regular file is read: a device such as /dev/zero never ends
+     * (prv report ran on, deaf to Ctrl-C), /dev/null read as an empty
+     * document, a folder gave "Input/output error". */
+    fails(t, "include of a device", "# T\n\n```prv include\nfile: /dev/null\n```\n", 4,
+          "prv include: /dev/null: not a regular file (a character device)");
+    fails(t, "include of a folder", "# T\n\n```prv include\nfile: /tmp\n```\n", 4,
+          "prv include: /tmp: not a regular file (a directory)");
+    too_many_measures(t);
 }
 
 /* ---- The command and the small modules -------------------------------------- */
@@ -581,6 +610,25 @@ static void test_json(struct tally *t)
              strstr(err, "duplicate object key"), "a key twice: %s", err);
     CHECK(t, report_json_parse("[1, 2]", "m.json", &j, err, sizeof err) != 0 &&
              !strcmp(err, "m.json: expected an object {...} of metrics"), "not an object: %s", err);
+    /* Two members that flatten to one dotted key are a key given twice:
+     * {{NAME.o.k}} would otherwise read whichever came first. The first was
+     * found by make fuzz (fuzz/regressions/json/): an object named "" puts
+     * its members at the top. */
+    rc = report_json_parse("{\"\":{\"sol\":0},\"sol\":0}", "m.json", &j, err, sizeof err);
+    CHECK(t, rc != 0 && !strcmp(err, "m.json: 'sol' is given twice (a nested key reads as "
+                                     "'OUTER.KEY', an array's element as 'ARRAY.N')"),
+          "an object named \"\": %s", err);
+    if (rc == 0)
+        report_json_free(&j);
+    rc = report_json_parse("{\"o.k\": 1, \"o\": {\"k\": 2}}", NULL, &j, err, sizeof err);
+    CHECK(t, rc != 0 && strstr(err, "'o.k' is given twice"), "a dotted key and a nested one: %s",
+          err);
+    if (rc == 0)
+        report_json_free(&j);
+    rc = report_json_parse("{\"a\": [1], \"a.0\": 2}", NULL, &j, err, sizeof err);
+    CHECK(t, rc != 0 && strstr(err, "'a.0' is given twice"), "an array and a dotted key: %s", err);
+    if (rc == 0)
+        report_json_free(&j);
 }
 
 /* A metrics file that is not JSON: the error names the file, the line and

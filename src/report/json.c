@@ -2,7 +2,6 @@
  * keys in the file's order (jansson keeps the order of an object's keys). */
 #include "report/json.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -104,6 +103,33 @@ static int flatten(struct report_json *j, const char *key, json_t *v, char *err,
     return add_value(j, key, v, err, errlen);
 }
 
+static int by_key(const void *a, const void *b)
+{
+    return strcmp((*(const struct report_json_entry *const *)a)->key,
+                  (*(const struct report_json_entry *const *)b)->key);
+}
+
+/* jansson refuses a key twice in one object, but two members can still
+ * flatten to one dotted key ({"o": {"k": 1}, "o.k": 2}, {"a": [1], "a.0": 2},
+ * or an object named "" whose members land beside it): refused too, as a
+ * key given twice. */
+static int check_unique(const struct report_json *j, char *err, size_t errlen)
+{
+    const struct report_json_entry **v = malloc((j->n ? j->n : 1) * sizeof *v);
+    if (!v)
+        return err_set(err, errlen, "out of memory");
+    for (size_t i = 0; i < j->n; i++)
+        v[i] = &j->entries[i];
+    qsort(v, j->n, sizeof *v, by_key);
+    int rc = 0;
+    for (size_t i = 1; i < j->n && rc == 0; i++)
+        if (!strcmp(v[i - 1]->key, v[i]->key))
+            rc = err_set(err, errlen, "'%s' is given twice (a nested key reads as 'OUTER.KEY', "
+                         "an array's element as 'ARRAY.N')", v[i]->key);
+    free(v);
+    return rc;
+}
+
 int report_json_parse(const char *text, const char *source, struct report_json *j, char *err,
                       size_t errlen)
 {
@@ -118,6 +144,8 @@ int report_json_parse(const char *text, const char *source, struct report_json *
     int rc = json_is_object(root)
                  ? flatten(j, "", root, err, errlen)
                  : err_set(err, errlen, "expected an object {...} of metrics");
+    if (rc == 0)
+        rc = check_unique(j, err, errlen);
     if (rc != 0 && source)
         err_prefix(err, errlen, "%s: ", source);
     json_decref(root);
@@ -129,9 +157,9 @@ int report_json_parse(const char *text, const char *source, struct report_json *
 int report_json_load(const char *path, struct report_json *j, char *err, size_t errlen)
 {
     memset(j, 0, sizeof *j);
-    char *text = report_read_file(path, NULL);
+    char *text = report_read_file(path, NULL, err, errlen);
     if (!text)
-        return err_set(err, errlen, "%s: %s", path, strerror(errno));
+        return -1;
     int rc = report_json_parse(text, path, j, err, errlen);
     free(text);
     return rc;
