@@ -107,7 +107,15 @@ TEST_SRC := $(sort $(wildcard tests/test_*.c))
 TEST_SH := $(sort $(wildcard tests/test_*.sh))
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%) $(TEST_SH:tests/%.sh=$(BUILD)/tests/%)
 
-$(BUILD)/obj/%.o: %.c | $(DEPS_STAMP)
+# The compile command, recorded: a build made again with other flags (make
+# asan's, or CFLAGS=...) recompiles every object instead of mixing the two.
+COMPILE_ID := $(BUILD)/compile-command
+$(COMPILE_ID): FORCE
+	@mkdir -p $(@D)
+	@printf '%s\n' '$(CC) $(CFLAGS) $(LDFLAGS)' > $@.tmp; \
+	  if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
+
+$(BUILD)/obj/%.o: %.c $(COMPILE_ID) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(call say,CC,$<)
 	$(Q)$(CC) $(CPPFLAGS_ALL) $(CFLAGS) -MMD -MP -c $< -o $@
@@ -124,7 +132,7 @@ $(BIN)/prv: $(BUILD)/obj/src/cli/main.o $(BUILD)/libprv.a
 
 # The plugin carries its own copy of util/error.c: bin/prv exports nothing.
 $(BIN)/prv-mpi.so: src/mpi/prv_mpi.c src/util/error.c src/util/cluster.h src/util/error.h \
-    | $(DEPS_STAMP)
+    $(COMPILE_ID) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(call say,CC,$<)
 	$(Q)$(CC) -shared -fPIC -std=c11 -Isrc $(WARN) $(MPI_CFLAGS) $(CFLAGS) -o $@ \
@@ -334,8 +342,12 @@ accept-figures: $(FIGURE_STAMPS)
 	echo "Review 'git status figures/' and 'git diff --stat figures/', then commit figures/."
 
 # ---- Tests ------------------------------------------------------------------
+# The suite learns how this build was made (PRV_MAKE_*), so that a test that
+# runs make on it (tests/harness.sh, imake: make install) makes the same
+# build, spelt the same, and rebuilds nothing under the tests' feet.
 test: $(TEST_BIN) $(BIN)/prv $(BUILD)/prv.1
-	@bash tests/run.sh $(BUILD)/tests $(BIN)/prv
+	@PRV_MAKE_BUILD='$(BUILD)' PRV_MAKE_BIN='$(BIN)' PRV_MAKE_CFLAGS='$(CFLAGS)' \
+	  PRV_MAKE_LDFLAGS='$(LDFLAGS)' bash tests/run.sh $(BUILD)/tests $(BIN)/prv
 
 # The figures first, then the suite, whose total is the closing line; both
 # run even when the figures differ.

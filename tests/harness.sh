@@ -5,7 +5,8 @@
 #               from BUILD/tests) and the folder of $PRV_BIN
 #   tmp         a temporary folder, removed at exit
 #   imake ARGS  a make of its own on that build, not part of the make that
-#               runs the tests
+#               runs the tests; under make test it is given the variables the
+#               build was made with (PRV_MAKE_*), so it rebuilds nothing
 build=$(cd "$(dirname "$0")/.." && pwd)
 bin=$(cd "$(dirname "${PRV_BIN:-bin/prv}")" && pwd)
 passed=0 failed=0
@@ -20,7 +21,8 @@ check() { # check WHAT COMMAND...: passes when COMMAND succeeds
 
 imake() {
   env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s --no-print-directory \
-    BUILD="$build" BIN="$bin" "$@"
+    BUILD="${PRV_MAKE_BUILD:-$build}" BIN="${PRV_MAKE_BIN:-$bin}" \
+    ${PRV_MAKE_CFLAGS+"CFLAGS=$PRV_MAKE_CFLAGS"} ${PRV_MAKE_LDFLAGS+"LDFLAGS=$PRV_MAKE_LDFLAGS"} "$@"
 }
 
 tally_report() {

@@ -40,7 +40,7 @@ check "a missing valve file is left to prv: $got" test "$got" = "T: $tmp/c/missi
 if ls "$build"/stamps/case/* >/dev/null 2>&1 && [ -e "$build/hash/results" ]; then
   copy=$tmp/build
   mkdir -p "$copy" "$tmp/bin"
-  for f in obj libprv.a flags.mk .deps-ok gen hash stamps; do cp -a "$build/$f" "$copy/"; done
+  for f in obj libprv.a flags.mk compile-command .deps-ok gen hash stamps; do cp -a "$build/$f" "$copy/"; done
   cp -a "$bin/prv" "$tmp/bin/prv.real"
   printf '#!/bin/sh\necho "$*" >> "%s"\nexec "%s" "$@"\n' "$tmp/log" "$tmp/bin/prv.real" \
     > "$tmp/bin/prv"

@@ -8,8 +8,14 @@ set -u
 SUITE=install
 source tests/harness.sh
 
+# Installing must not rebuild the build under test: a make that spelt the
+# build otherwise or dropped its flags once relinked the ASan build's prv
+# without sanitizers in the middle of make asan.
 prefix=$tmp/x
+before=$(stat -c '%Y.%y' "$build/libprv.a" "$bin/prv")
 check "make install PREFIX=$prefix" imake install PREFIX="$prefix"
+check "make install rebuilt nothing of the build under test" \
+  test "$(stat -c '%Y.%y' "$build/libprv.a" "$bin/prv")" = "$before"
 check "bin/prv installed, executable" test -x "$prefix/bin/prv"
 check "installed prv --version" eval '"$prefix/bin/prv" --version | head -n 1 | grep -q "^prv [0-9]"'
 check "the MPI plugin installed where prv looks" test -f "$prefix/lib/prvsim/prv-mpi.so"
