@@ -239,8 +239,9 @@ static const char tiny_summary[] =
     " \"spec\": [\"zeta_lin >= 0.1\", \"t_settle_ms <= 200\"],\n"
     " \"groups\": [\n"
     "  {\"outer\": {\"p_set [bar]\": 100.0}, \"runs\": 5, \"failed\": 0,\n"
-    "   \"measures\": {\"zeta_lin\": {\"q05\": 0.0421, \"q50\": 0.1234, \"q95\": 0.159},\n"
-    "                \"t_settle_ms\": {\"q05\": 110, \"q50\": 120, \"q95\": 130}},\n"
+    "   \"measures\": {\"zeta_lin\": {\"count\": 5, \"q05\": 0.0421, \"q50\": 0.1234, "
+    "\"q95\": 0.159},\n"
+    "                \"t_settle_ms\": {\"count\": 4, \"q05\": 110, \"q50\": 120, \"q95\": 130}},\n"
     "   \"yield\": {\"met\": 4, \"of\": 5, \"share\": 0.8, \"wilson95\": [0.376, 0.964]}},\n"
     "  {\"outer\": {\"p_set [bar]\": 192.0}, \"runs\": 3, \"failed\": 1,\n"
     "   \"measures\": {\"zeta_lin\": {\"q05\": 0.05, \"q50\": 0.06, \"q95\": 0.07},\n"
@@ -419,7 +420,11 @@ static void test_tables(struct tally *t)
     CHECK(t, strstr(html, "<td>p<sub>set</sub> = 100&#160;bar</td><td class=\"num\">5</td>"
                           "<td class=\"num\">0</td><td class=\"num\">0.1234<br>"),
           "study row: outer point, runs, failed, median");
-    CHECK(t, strstr(html, "0.0421&#160;&ndash;&#160;0.159"), "the 5 and 95 %% quantiles");
+    CHECK(t, strstr(html, "0.0421&#160;&ndash;&#160;0.159</span>"),
+          "the 5 and 95 %% quantiles; every run has a ζ_lin, so no count");
+    CHECK(t, strstr(html, "110&#160;&ndash;&#160;130<br>4 of 5 runs have it</span>") &&
+                 count(html, "runs have it") == 1,
+          "a measure that one run lacks (it never settled) says over how many runs it is");
     CHECK(t, strstr(html, "4 of 5: 80.0&#160;%") && strstr(html, "37.6&#160;&ndash;&#160;96.4&#160;%"),
           "the yield with its Wilson interval");
     CHECK(t, strstr(html, "&#950;<sub>lin</sub> &#8805; 0.1, T<sub>s</sub> &#8804; 200&#160;ms"),
@@ -661,6 +666,17 @@ static void test_format(struct tally *t)
     CHECK(t, !strcmp(out, REPORT_NA), "NaN is a dash");
     report_format_value(-0.001, "%.1f", out, sizeof out);
     CHECK(t, !strcmp(out, "0.0"), "no negative zero: %s", out);
+    report_format_display(-0.0211, "%.3f", out, sizeof out);
+    CHECK(t, !strcmp(out, "\xe2\x88\x92" "0.021"), "a reader's minus sign: %s", out);
+    report_format_display(-0.001, "%.1f", out, sizeof out);
+    CHECK(t, !strcmp(out, "0.0"), "no negative zero for a reader either: %s", out);
+    report_format_display(2.5, "%.1f", out, sizeof out);
+    CHECK(t, !strcmp(out, "2.5"), "a positive value as it is: %s", out);
+    char tight[8]; /* "−12.5" and its terminator: 8 bytes */
+    report_format_display(-12.5, "%.1f", tight, sizeof tight);
+    CHECK(t, !strcmp(tight, "\xe2\x88\x92" "12.5"), "the sign fits exactly: %s", tight);
+    report_format_display(-123.5, "%.1f", tight, sizeof tight);
+    CHECK(t, !strcmp(tight, "-123.5"), "a hyphen where the sign does not fit: %s", tight);
     CHECK(t, !report_format_ok("%s") && !report_format_ok("%.1f%n") && !report_format_ok("x%f"),
           "only one numeric conversion");
     CHECK(t, report_format_ok("%+8.3e") && report_format_ok("%g"), "flags, width, precision");

@@ -2,7 +2,7 @@
  * steady state as a rest point of the model, the structural zeros, and the
  * stability verdict against the time domain: an operating point the
  * eigenvalues call unstable rings on in its transient, a stable one of the
- * same valve settles. */
+ * same valve settles; and the pilot chatter case the report describes. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -225,12 +225,72 @@ static void test_decrement_against_eigenvalues(struct tally *t)
           "both regimes seen: %d runs on one mode, %d on the pilot's", same_mode, other_mode);
 }
 
+/* The pilot's seat strikes of a run, counted by an event sink. */
+struct strikes {
+    long n;
+    double t_first, t_last; /* s, of those after t_from */
+    double t_from;
+    long n_late;
+};
+
+static int count_strike(void *ctx, const struct sim_event *ev, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    struct strikes *s = ctx;
+    if (ev->poppet != 1 || ev->kind != EV_SEAT)
+        return 0;
+    s->n++;
+    if (ev->t >= s->t_from) {
+        if (s->n_late++ == 0)
+            s->t_first = ev->t;
+        s->t_last = ev->t;
+    }
+    return 0;
+}
+
+/* cases/pilot-chatter-192bar.ini, as the report describes it: ζ_lin < 0 at
+ * the final operating point; the pilot strikes its seat again and again,
+ * at about the frequency of that mode, to the end of the run; nearly every
+ * event of the run is such a strike; the run never settles; and p1's late
+ * ripple stays below 0.05 % of the set pressure. */
+static void test_pilot_chatter_case(struct tally *t)
+{
+    struct case_def *cd = load_case(t, "cases/pilot-chatter-192bar.ini", NULL, 0);
+    if (!cd)
+        return;
+    struct strikes s = {.t_from = 0.3};
+    struct sim_sink sink = {.ctx = &s, .event = count_strike};
+    struct transient_opts opts = {.sinks = &sink, .n_sinks = 1};
+    struct transient tr;
+    char err[1024];
+    enum transient_status st = transient_run(&cd->params, cd->name, &opts, &tr, err, sizeof err);
+    CHECK(t, st == TRANSIENT_OK, "%s", err);
+    if (st == TRANSIENT_OK) {
+        const struct metrics *m = &tr.metrics;
+        CHECK(t, m->zeta_lin < 0, "ζ_lin %.4g below zero", m->zeta_lin);
+        double f_strike = (s.n_late - 1) / (s.t_last - s.t_first);
+        CHECK(t, s.n_late > 100 && fabs(f_strike - m->f_lin) < 0.1 * m->f_lin,
+              "%ld strikes after 300 ms, at %.0f Hz; the mode %.0f Hz", s.n_late, f_strike,
+              m->f_lin);
+        CHECK(t, cd->params.solver.t_end - s.t_last < 2.0 / m->f_lin,
+              "strikes to the end: the last at %.4f s", s.t_last);
+        CHECK(t, s.n >= tr.sim.stats.events - 2, "%ld of %ld events are strikes", s.n,
+              tr.sim.stats.events);
+        CHECK(t, isnan(m->t_settle), "never settles (Ts %.4g s)", m->t_settle);
+        CHECK(t, m->ripple_late < 5e-4 * cd->params.valve.p_set,
+              "late ripple of p1 %.4g bar", m->ripple_late * 1e-5);
+    }
+    transient_free(&tr);
+    unload(cd);
+}
+
 int main(void)
 {
     struct tally t = {0};
     gsl_set_error_handler_off();
     test_known_eigenvalues(&t);
     test_decrement_against_eigenvalues(&t);
+    test_pilot_chatter_case(&t);
     struct case_def *cd = load_valve(&t, PAPER);
     if (cd) {
         test_steady_is_rest(&t, cd);

@@ -89,6 +89,16 @@ void report_format_value(double v, const char *fmt, char *out, size_t outlen)
         memmove(out, out + 1, strlen(out));
 }
 
+void report_format_display(double v, const char *fmt, char *out, size_t outlen)
+{
+    report_format_value(v, fmt, out, outlen);
+    size_t n = strlen(out);
+    if (out[0] == '-' && n + 2 < outlen) {
+        memmove(out + 3, out + 1, n); /* the digits and the terminator */
+        memcpy(out, "\xe2\x88\x92", 3); /* U+2212 MINUS SIGN, as the figures' ticks */
+    }
+}
+
 void report_key_header(const char *key, char *out, size_t outlen)
 {
     const struct measure_def *d = measure_find(key);

@@ -18,6 +18,10 @@ int report_format_ok(const char *fmt);
 
 /* V printed with FMT (NULL: the key's default), or REPORT_NA for NaN. */
 void report_format_value(double v, const char *fmt, char *out, size_t outlen);
+/* The same for a reader (prose and tables of the report): a negative value
+ * with the minus sign U+2212, not a hyphen. report_format_value's plain
+ * ASCII stays for data files (claims.csv). */
+void report_format_display(double v, const char *fmt, char *out, size_t outlen);
 
 /* "bar", "ms", "mm", "%", "L/min" or "". */
 const char *report_key_unit(const char *key);

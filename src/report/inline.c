@@ -80,7 +80,7 @@ static int expand_value(struct expander *x, char *inner)
         report_fail(x->e, x->line, "{{%s}}: %s", ref, msg);
         return -1;
     }
-    report_format_value(v, fmt ? fmt : report_key_format(op.key), text, sizeof text);
+    report_format_display(v, fmt ? fmt : report_key_format(op.key), text, sizeof text);
     if (!strcmp(text, REPORT_NA))
         insert_html(x, "<span class=\"na\" title=\"no value: not reached or none\">"
                        REPORT_NA "</span>");

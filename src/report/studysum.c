@@ -22,7 +22,7 @@ static double number(json_t *obj, const char *key)
 static void cell_value(struct report_buf *out, double v)
 {
     char text[64];
-    report_format_value(v, "%.4g", text, sizeof text);
+    report_format_display(v, "%.4g", text, sizeof text);
     report_buf_add(out, text);
 }
 
@@ -67,7 +67,7 @@ static void outer_key(struct report_buf *out, const char *heading, json_t *v)
         return;
     }
     char text[64];
-    report_format_value(json_number_value(v), "%.4g", text, sizeof text);
+    report_format_display(json_number_value(v), "%.4g", text, sizeof text);
     report_buf_printf(out, " = %s", text);
     if (open && close) {
         report_buf_add(out, "&#160;");
@@ -92,8 +92,11 @@ static void outer_cell(struct report_buf *out, json_t *outer)
     report_buf_add(out, "</td>");
 }
 
-static int measure_cells(struct report_buf *out, json_t *measures, char **keys, int n_keys,
-                         const struct report_block *b, struct report_err *e)
+/* The cells of the measures of one group. A measure that fewer of the
+ * group's runs have than ran (a run that never settles has no T_s) says
+ * over how many its quantiles are: the others are not in them. */
+static int measure_cells(struct report_buf *out, json_t *measures, long long ran, char **keys,
+                         int n_keys, const struct report_block *b, struct report_err *e)
 {
     for (int i = 0; i < n_keys; i++) {
         json_t *m = json_object_get(measures, keys[i]);
@@ -107,6 +110,10 @@ static int measure_cells(struct report_buf *out, json_t *measures, char **keys, 
         cell_value(out, number(m, "q05"));
         report_buf_add(out, "&#160;&ndash;&#160;");
         cell_value(out, number(m, "q95"));
+        json_t *count = json_object_get(m, "count");
+        if (json_is_integer(count) && json_integer_value(count) < ran)
+            report_buf_printf(out, "<br>%lld of %lld runs have it",
+                              (long long)json_integer_value(count), ran);
         report_buf_add(out, "</span></td>");
     }
     return 0;
@@ -199,10 +206,12 @@ int report_study_html(const struct report_block *b, struct report_inputs *in,
         json_t *grp = json_array_get(groups, g);
         report_buf_add(out, "<tr>");
         outer_cell(out, json_object_get(grp, "outer"));
-        report_buf_printf(out, "<td class=\"num\">%lld</td><td class=\"num\">%lld</td>",
-                          (long long)json_integer_value(json_object_get(grp, "runs")),
-                          (long long)json_integer_value(json_object_get(grp, "failed")));
-        rc = measure_cells(out, json_object_get(grp, "measures"), keys, n_keys, b, e);
+        long long runs = json_integer_value(json_object_get(grp, "runs"));
+        long long failed = json_integer_value(json_object_get(grp, "failed"));
+        report_buf_printf(out, "<td class=\"num\">%lld</td><td class=\"num\">%lld</td>", runs,
+                          failed);
+        rc = measure_cells(out, json_object_get(grp, "measures"), runs - failed, keys, n_keys,
+                           b, e);
         if (rc == 0 && has_yield)
             yield_cell(out, json_object_get(grp, "yield"));
         report_buf_add(out, "</tr>\n");

@@ -85,7 +85,7 @@ static void header_row(struct report_buf *out, const struct column *cols, int n)
 static void value_cell(struct report_buf *out, double v, const char *fmt)
 {
     char text[64];
-    report_format_value(v, fmt, text, sizeof text);
+    report_format_display(v, fmt, text, sizeof text);
     if (!strcmp(text, REPORT_NA))
         report_buf_add(out, "<td class=\"num na\" title=\"no value: not reached or none\">"
                             REPORT_NA "</td>");
