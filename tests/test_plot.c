@@ -453,6 +453,10 @@ static void test_legend_outside_flipping_ticks(struct tally *t, struct files *fs
           "legend %.1f..%.1f, plot to %.1f, canvas %.1f wide", lay.legend[0].x0,
           lay.legend[0].x1, lay.panel[0].x1, lay.width);
     check_boxes(t, &bs, &lay, "legend outside, flipping ticks");
+    /* The plot, narrowed by its legend, still has four x labels (0, 0.1, 0.2,
+     * 0.3), not two (0 and 0.2 when the target was one per 62 pt). */
+    CHECK(t, count_role(&bs, PLOT_TEXT_XTICK) >= 4, "%d x tick labels on %.0f pt",
+          count_role(&bs, PLOT_TEXT_XTICK), lay.panel[0].x1 - lay.panel[0].x0);
     plot_figure_free(fig);
 }
 

@@ -58,7 +58,12 @@ void plot_axis_choose(struct plot_canvas *cv, struct plot_axis *a,
 {
     int fixed = plot_fixed_range(flo, fhi);
     double lo = fixed ? flo : data.lo, hi = fixed ? fhi : data.hi;
+    /* About one tick per spacing, but at least four on an axis with room
+     * for them at half that spacing: a plot narrowed by a legend beside it
+     * otherwise gets two or three labels (0 and 0.2 over 0 to 0.3). */
     int target = (int)lround(len / spacing);
+    if (target < 4 && len >= 4 * 0.5 * spacing)
+        target = 4;
     target = target < 2 ? 2 : target > 10 ? 10 : target;
     for (; target >= 2; target--) {
         if (plot_ticks_choose(lo, hi, target, !fixed, &a->tk) != 0)
