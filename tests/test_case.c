@@ -77,6 +77,8 @@ static const struct bad_case bad_cases[] = {
     {"table beyond t_end", TABLE_CASE "table = 0 ms 0 L/min;\n  20 ms 5 L/min;\n  60 ms 5 L/min\n"
      "[solver]\nt_end = 50 ms\n",
      {"bad.ini:7: [input] table:", "60 ms is after t_end = 50 ms", "[0, t_end]"}},
+    {"table points split by commas", TABLE_CASE "table = 0 ms 0 L/min,\n  10 ms 5 L/min\n",
+     {"bad.ini:5: [input] table:", "unknown unit 'L/min,'", "points are separated by ';'"}},
     {"table times fall", TABLE_CASE "table = 0 ms 0 L/min; 0.3 ms 5 L/min; 0.2 ms 5 L/min\n",
      {"bad.ini:5: [input] table:", "point 3", "times must increase"}},
     {"a value continues into a key",

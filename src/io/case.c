@@ -254,7 +254,7 @@ static int table_point(struct loader *ld, const struct source *s, char *item, si
     if (read_quantity(&p, UK_TIME, &t, msg, sizeof msg) != 0 ||
         read_quantity(&p, UK_FLOW, &Q, msg, sizeof msg) != 0)
         return fail_src(ld, s, offset, "%s (a point is 'TIME UNIT FLOW UNIT', e.g. "
-                        "'20 ms 9.24 L/min')", msg);
+                        "'20 ms 9.24 L/min'; points are separated by ';')", msg);
     while (isspace((unsigned char)*p))
         p++;
     if (*p)
