@@ -170,18 +170,6 @@ static int setting_statics(const struct case_params *cp, const struct datasheet 
     return 0;
 }
 
-/* Flow of point i of n from 0 to Q_rated: a quarter of the points up to the
- * bend at Q_bend, the rest beyond it. */
-static double bent_flow(int i, int n, double Q_bend, double Q_rated)
-{
-    int n_low = n / 4;
-    if (!(Q_bend > 0.0 && Q_bend < Q_rated))
-        return Q_rated * i / (n - 1);
-    if (i <= n_low)
-        return Q_bend * i / n_low;
-    return Q_bend + (Q_rated - Q_bend) * (i - n_low) / (n - 1 - n_low);
-}
-
 /* The two lowest curves: the pilot spring relaxed (x0 = 0) and port X
  * vented. The vented curve bends where orifice 7's drop reaches the main
  * stage's opening pressure, at Q = G_a k_m y0 / A_m:
@@ -196,8 +184,10 @@ static int minimum_pressure(const struct case_params *cp, struct datasheet *ds, 
         return err_prefix(err, errlen, "minimum settable pressure (x0 = 0): ");
     ds->has_vented = vm.has_main;
     double Q_bend = vm.has_main ? vm.G_a * cp->valve.k_m * cp->valve.y0 / vm.A_m : 0.0;
-    for (int i = 0; ds->has_vented && i < DATASHEET_N_CURVE; i++)
-        if (steady_solve_vented(&vm, bent_flow(i, DATASHEET_N_CURVE, Q_bend, ds->Q_rated),
+    if (!(Q_bend > 0.0 && Q_bend < ds->Q_rated))
+        Q_bend = NAN; /* no bend inside the range: evenly spaced */
+    for (size_t i = 0; ds->has_vented && i < DATASHEET_N_CURVE; i++)
+        if (steady_solve_vented(&vm, static_curve_flow(i, DATASHEET_N_CURVE, Q_bend, ds->Q_rated),
                                 &ds->vented[i], err, errlen) != 0)
             return err_prefix(err, errlen, "pilot vented: ");
     return 0;

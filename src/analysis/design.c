@@ -49,11 +49,6 @@ static const char *show(const struct param_def *p, double si, char *buf, size_t 
     return buf;
 }
 
-static int in_range(const struct param_def *p, double v)
-{
-    return isfinite(v) && (p->min_open ? v > p->min : v >= p->min) && v <= p->max;
-}
-
 /* x moved into the allowed range: rounding at a bound, or an inverse CDF at
  * the very end of (0, 1), must not leave it. */
 static double inside(const struct param_def *p, double x)
@@ -86,7 +81,7 @@ static int check_list(const struct design_key *k, const char *range, char *err, 
         return err_set(err, errlen, "no values: expected a list of values, or LO .. HI in N points");
     for (long i = 0; i < lv->n; i++) {
         double v = lv->values[i];
-        if (!in_range(k->param, v))
+        if (!param_in_range(k->param, v))
             return err_set(err, errlen, "value %s is outside the allowed range %s",
                            show(k->param, v, a, sizeof a), range);
         if (k->param->kind == UK_CHOICE && v != floor(v))
@@ -110,7 +105,7 @@ static int check_span(const struct design_key *k, const char *range, char *err, 
         return err_set(err, errlen, "range %s .. %s: expected LO < HI", a, b);
     if (lv->kind == LEVELS_LOG && !(lv->lo > 0))
         return err_set(err, errlen, "log range from %s: expected LO > 0", a);
-    if (!in_range(p, lv->lo) || !in_range(p, lv->hi))
+    if (!param_in_range(p, lv->lo) || !param_in_range(p, lv->hi))
         return err_set(err, errlen, "range %s .. %s: expected both ends inside the allowed range %s",
                        a, b, range);
     return 0;
@@ -179,7 +174,7 @@ static int check_dist(const struct design_key *k, const char *range, char *err, 
         if (!(ds->lo < ds->hi))
             return err_set(err, errlen, "uniform %s .. %s: expected LO < HI", a, b);
         /* LO may be an open lower bound: the draws lie above it. */
-        if (!(ds->lo >= p->min) || !in_range(p, ds->hi))
+        if (!(ds->lo >= p->min) || !param_in_range(p, ds->hi))
             return err_set(err, errlen,
                            "uniform %s .. %s: expected LO and HI inside the allowed range %s", a, b,
                            range);

@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
+#include "analysis/roots.h"
 #include "util/error.h"
 #include "util/prv_math.h"
 
@@ -114,22 +114,10 @@ static double record_root(const struct record *r, int slope, double level, doubl
         return lo;
     if (f_hi == 0.0 || (f_lo > 0) == (f_hi > 0))
         return hi;
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!s || gsl_root_fsolver_set(s, &fn, lo, hi) != GSL_SUCCESS) {
-        if (s)
-            gsl_root_fsolver_free(s);
-        return 0.5 * (lo + hi);
-    }
+    /* Whatever the status, the solver's last estimate is the best there is:
+     * the bracket was checked above. */
     double root = 0.5 * (lo + hi);
-    for (int it = 0; it < ROOT_ITER; it++) {
-        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
-            break;
-        root = gsl_root_fsolver_root(s);
-        double a = gsl_root_fsolver_x_lower(s), b = gsl_root_fsolver_x_upper(s);
-        if (gsl_root_test_interval(a, b, 1e-13, 1e-12) == GSL_SUCCESS)
-            break;
-    }
-    gsl_root_fsolver_free(s);
+    roots_brent(&fn, lo, hi, 1e-13, 1e-12, ROOT_ITER, &root);
     return root;
 }
 
@@ -178,8 +166,6 @@ void metrics_acc_free(struct metrics_acc *a)
     free(a->rec);
     free(a);
 }
-
-size_t metrics_acc_held(const struct metrics_acc *a) { return a->n_rec; }
 
 static int push_point(struct extrema *e, double t, double v)
 {
@@ -438,15 +424,9 @@ static double settle_margin(const struct metrics_acc *a, double t_settle, double
     return half_band - worst;
 }
 
-int metrics_acc_window(const struct metrics_acc *a, const struct metrics *m, double *t_lo,
-                       double *t_hi)
+void metrics_acc_window(const struct metrics_acc *a, const struct metrics *m, double *t_lo,
+                        double *t_hi)
 {
-    int unknown;
-    if (!(m->band_hi > m->band_lo))
-        return 0;
-    settling_time(a, m->band_lo, m->band_hi, &unknown);
-    if (!unknown)
-        return 0;
     /* The opening is monotone between its extrema: the last exit lies after
      * the last of them (or the start) that is outside the band, before the
      * next one. */
@@ -459,7 +439,6 @@ int metrics_acc_window(const struct metrics_acc *a, const struct metrics *m, dou
             *t_hi = i + 1 < e->n ? fmin(e->pt[i + 1].t, a->t_dropped) : a->t_dropped;
         }
     }
-    return 1;
 }
 
 void metrics_acc_settle_from(const struct metrics_acc *first, const struct metrics_acc *window,
@@ -491,8 +470,8 @@ void metrics_clear(struct metrics *m)
     m->settle_col = TR_Y;
 }
 
-void metrics_acc_finish(const struct metrics_acc *a, const struct sim_result *res,
-                        struct metrics *m)
+int metrics_acc_finish(const struct metrics_acc *a, const struct sim_result *res,
+                       struct metrics *m)
 {
     metrics_clear(m);
     double span = a->tail_span;
@@ -522,4 +501,5 @@ void metrics_acc_finish(const struct metrics_acc *a, const struct sim_result *re
                           ? NAN
                           : res->row_crack_main[TR_P1] - res->row_crack_main[TR_PSC];
     m->p3_crack_main = crack_pressure(res->t_crack_main, res->row_crack_main, TR_P3);
+    return unknown;
 }

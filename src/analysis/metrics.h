@@ -94,21 +94,23 @@ void metrics_acc_sink(struct metrics_acc *acc, struct sim_sink *sink);
 void metrics_clear(struct metrics *m);
 
 /* The measures of the finished run res. Fields that are not the step
- * response's (x0, p_static, override, zeta_lin, f_lin) are left NAN. */
-void metrics_acc_finish(const struct metrics_acc *acc, const struct sim_result *res,
-                        struct metrics *m);
+ * response's (x0, p_static, override, zeta_lin, f_lin) are left NAN.
+ * Returns 1 when the records kept do not reach back to the settling time,
+ * which then needs the second pass (metrics_acc_window), else 0. */
+int metrics_acc_finish(const struct metrics_acc *acc, const struct sim_result *res,
+                       struct metrics *m);
 
-/* 1 when the settling time of m needs the second pass over [*t_lo, *t_hi]. */
-int metrics_acc_window(const struct metrics_acc *acc, const struct metrics *m, double *t_lo,
-                       double *t_hi);
+/* The stretch [*t_lo, *t_hi] that the second pass must keep, for a run
+ * whose metrics_acc_finish returned 1. */
+void metrics_acc_window(const struct metrics_acc *acc, const struct metrics *m, double *t_lo,
+                        double *t_hi);
 /* The settling time of m from the second pass's accumulator (and its
  * margin from the first's). */
 void metrics_acc_settle_from(const struct metrics_acc *first, const struct metrics_acc *window,
                              struct metrics *m);
 
-/* How many step polynomials the accumulator holds now, and how many it may
- * hold (the default bounds memory; the tests of the second pass set fewer). */
-size_t metrics_acc_held(const struct metrics_acc *acc);
+/* How many step polynomials the accumulator may hold (the default bounds
+ * memory; the tests of the second pass set fewer). */
 void metrics_acc_keep(struct metrics_acc *acc, size_t n);
 
 #endif

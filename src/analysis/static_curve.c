@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
+#include "analysis/roots.h"
 #include "util/error.h"
 
 /* Net opening force on a main poppet held at its seat, at the steady state
@@ -43,19 +43,9 @@ static int find_main_crack(const struct valve_model *vm, double Q_rated, double 
     if (!vm->has_main || main_seat_force(Q_rated, &mp) <= 0.0 || mp.failed)
         return mp.failed ? err_set(err, errlen, "%s: %s", what, mp.why) : 0;
     gsl_function f = {main_seat_force, &mp};
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!s)
+    int status = roots_brent(&f, 0.0, Q_rated, 1e-12, 1e-10, 200, Q_crack);
+    if (status == GSL_ENOMEM)
         return err_set(err, errlen, "%s: out of memory", what);
-    int status = gsl_root_fsolver_set(s, &f, 0.0, Q_rated);
-    for (int i = 0; status == GSL_SUCCESS && i < 200; i++) {
-        status = gsl_root_fsolver_iterate(s);
-        if (status == GSL_SUCCESS &&
-            gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   1e-12, 1e-10) == GSL_SUCCESS)
-            break;
-    }
-    *Q_crack = gsl_root_fsolver_root(s);
-    gsl_root_fsolver_free(s);
     if (mp.failed)
         return err_set(err, errlen, "%s: %s", what, mp.why);
     if (status != GSL_SUCCESS)
@@ -63,16 +53,14 @@ static int find_main_crack(const struct valve_model *vm, double Q_rated, double 
     return 0;
 }
 
-/* Flow of point i: a quarter of the points up to the main stage's cracking,
- * where the curve is steep, the rest from there to the rated flow. */
-static double sample_flow(size_t i, size_t n, double Q_crack, double Q_rated)
+double static_curve_flow(size_t i, size_t n, double Q_bend, double Q_rated)
 {
-    if (isnan(Q_crack) || n < 8)
+    if (isnan(Q_bend) || n < 8)
         return Q_rated * (double)i / (double)(n - 1);
     size_t n_low = n / 4;
     if (i <= n_low)
-        return Q_crack * (double)i / (double)n_low;
-    return Q_crack + (Q_rated - Q_crack) * (double)(i - n_low) / (double)(n - 1 - n_low);
+        return Q_bend * (double)i / (double)n_low;
+    return Q_bend + (Q_rated - Q_bend) * (double)(i - n_low) / (double)(n - 1 - n_low);
 }
 
 int static_curve_compute(const struct valve_model *vm, double Q_rated, size_t n_points,
@@ -89,7 +77,7 @@ int static_curve_compute(const struct valve_model *vm, double Q_rated, size_t n_
         return err_set(err, errlen, "out of memory");
     c->n = n_points;
     for (size_t i = 0; i < n_points; i++)
-        if (steady_solve(vm, sample_flow(i, n_points, c->Q_crack_main, Q_rated), &c->pts[i], err,
+        if (steady_solve(vm, static_curve_flow(i, n_points, c->Q_crack_main, Q_rated), &c->pts[i], err,
                          errlen) != 0)
             return -1;
     c->p_crack_pilot = c->pts[0].p1;

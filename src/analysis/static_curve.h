@@ -18,7 +18,13 @@ struct static_curve {
     double p_override;          /* Pa, p_rated − p_crack_pilot */
 };
 
-/* n_points ≥ 2 flows from 0 to Q_rated. Returns 0 or -1 with a message. */
+/* Flow of point i of n from 0 to Q_rated: a quarter of the points up to a
+ * bend Q_bend where the curve is steep (the main stage's cracking), the
+ * rest from there on; evenly spaced when Q_bend is NAN or n < 8. */
+double static_curve_flow(size_t i, size_t n, double Q_bend, double Q_rated);
+
+/* n_points ≥ 2 flows from 0 to Q_rated (static_curve_flow, bent at the main
+ * stage's cracking). Returns 0 or -1 with a message. */
 int static_curve_compute(const struct valve_model *vm, double Q_rated, size_t n_points,
                          struct static_curve *c, char *err, size_t errlen);
 void static_curve_free(struct static_curve *c);

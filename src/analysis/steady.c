@@ -7,38 +7,12 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
+#include "analysis/roots.h"
 #include "util/error.h"
 
-#define MAX_ITER 200
+#define MAX_ITER 200 /* Brent's iterations */
 #define P_CEILING 1e10 /* Pa: no valve of this kind holds 100 000 bar */
-
-/* Root of f on [lo, hi] where f(lo), f(hi) differ in sign. */
-static int brent(gsl_function *f, double lo, double hi, double epsabs, double epsrel,
-                 double *root)
-{
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!s)
-        return GSL_ENOMEM;
-    int status = gsl_root_fsolver_set(s, f, lo, hi);
-    for (int iter = 0; status == GSL_SUCCESS || status == GSL_CONTINUE; iter++) {
-        if (iter == MAX_ITER) {
-            status = GSL_EMAXITER;
-            break;
-        }
-        status = gsl_root_fsolver_iterate(s);
-        if (status != GSL_SUCCESS)
-            break;
-        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
-                                        gsl_root_fsolver_x_upper(s), epsabs, epsrel);
-        if (status == GSL_SUCCESS)
-            break;
-    }
-    *root = gsl_root_fsolver_root(s);
-    gsl_root_fsolver_free(s);
-    return status;
-}
 
 static double clip(double v, double lo, double hi)
 {
@@ -98,7 +72,7 @@ static int pilot_flow(const struct valve_model *vm, double p1, double *Qp)
         return GSL_SUCCESS;
     }
     gsl_function f = {pilot_residual, &pp};
-    return brent(&f, 0.0, Q_hi, 1e-18, 1e-13, Qp);
+    return roots_brent(&f, 0.0, Q_hi, 1e-18, 1e-13, MAX_ITER, Qp);
 }
 
 /* Everything at rest for a given p1; its total flow is Q(p1) of
@@ -160,7 +134,7 @@ static double total_residual(double p1, void *params)
 }
 
 /* docs/model.md §Tank pressure (B4): the pilot cracks k_p x0 / A_p over the tank. */
-static double pilot_cracking_pressure(const struct valve_model *vm)
+double steady_pilot_cracking_pressure(const struct valve_model *vm)
 {
     return vm->p.k_p * vm->x0 / vm->A_p + vm->p.p_T;
 }
@@ -181,7 +155,7 @@ static int solve_for_flow(const struct valve_model *vm, state_fn state, double Q
                        Q * UNITS_TO_LPM);
     gsl_function f = {total_residual, &tp};
     double p1;
-    int status = brent(&f, p_lo, p_hi, 1e-6, 1e-13, &p1);
+    int status = roots_brent(&f, p_lo, p_hi, 1e-6, 1e-13, MAX_ITER, &p1);
     if (status != GSL_SUCCESS || tp.status != GSL_SUCCESS)
         return err_set(err, errlen, "steady state at %.4g L/min: %s", Q * UNITS_TO_LPM,
                        gsl_strerror(status != GSL_SUCCESS ? status : tp.status));
@@ -193,7 +167,7 @@ static int solve_for_flow(const struct valve_model *vm, state_fn state, double Q
 int steady_solve(const struct valve_model *vm, double Q, struct steady_point *pt,
                  char *err, size_t errlen)
 {
-    double p_crack = pilot_cracking_pressure(vm);
+    double p_crack = steady_pilot_cracking_pressure(vm);
     if (Q <= 0.0) {
         state_at_p1(vm, p_crack, pt);
         return 0;
@@ -270,7 +244,7 @@ int steady_x0_for_p_set(const struct valve_params *p, double dp_t, double Q,
                        "pilot precompression up to %.4g mm", p_set * UNITS_TO_BAR,
                        Q * UNITS_TO_LPM, x0_hi * UNITS_TO_MM);
     gsl_function f = {setting_residual, &sp};
-    int status = brent(&f, 0.0, x0_hi, 1e-15, 1e-12, x0);
+    int status = roots_brent(&f, 0.0, x0_hi, 1e-15, 1e-12, MAX_ITER, x0);
     if (sp.failed)
         return -1;
     if (status != GSL_SUCCESS)

@@ -38,6 +38,10 @@ int steady_solve(const struct valve_model *vm, double Q, struct steady_point *pt
 int steady_solve_vented(const struct valve_model *vm, double Q, struct steady_point *pt,
                         char *err, size_t errlen);
 
+/* p1 at which the pilot cracks, k_p x0 / A_p over the tank (docs/model.md
+ * §Tank pressure (B4)). */
+double steady_pilot_cracking_pressure(const struct valve_model *vm);
+
 /* The full state vector of a steady point (velocities zero). */
 void steady_state_vector(const struct steady_point *pt, double s[VALVE_NSTATE]);
 

@@ -12,17 +12,12 @@
 
 #define MAX_SINKS 8
 
-static const char *setting_key(int setting)
-{
-    return setting == SETTING_X0 ? "x0" : setting == SETTING_P_CRACK ? "p_crack" : "p_set";
-}
-
 enum transient_status transient_model(const struct case_params *cp, struct valve_model *vm,
                                       char *err, size_t errlen)
 {
     char msg[512];
     double x0;
-    const char *key = setting_key(cp->valve.setting);
+    const char *key = param_setting_name(cp->valve.setting);
     /* The set pressure is the settled p1 at the case's final flow. */
     if (steady_resolve_x0(&cp->valve, cp->solver.dp_t, cp->input.Q1, &x0, msg,
                           sizeof msg) != 0) {
@@ -57,7 +52,7 @@ static void static_figures(const struct case_params *cp, const struct valve_mode
     if (steady_solve(vm, Q_final, &pt, err, sizeof err) != 0)
         return;
     m->p_static = pt.p1;
-    m->override = pt.p1 - (vm->p.k_p * vm->x0 / vm->A_p + vm->p.p_T); /* (D11), (B4) */
+    m->override = pt.p1 - steady_pilot_cracking_pressure(vm); /* (D11), (B4) */
     if (stability_at(vm, &pt, &st, err, sizeof err) == 0) {
         m->zeta_lin = st.zeta;
         m->f_lin = st.freq;
@@ -83,19 +78,17 @@ static size_t gather_sinks(struct transient *tr, struct metrics_acc *acc,
  * settling opening over [t_lo, t_hi] only: the stretch that holds the last
  * exit from the band of a run that settled long before its end. */
 static int settle_again(const struct case_params *cp, const char *name,
-                        const struct valve_model *vm, struct sim_workspace *ws,
+                        const struct valve_model *vm, struct sim_workspace *ws, int settle,
                         const struct metrics_acc *first, double t_lo, double t_hi,
                         struct metrics *m, char *err, size_t errlen)
 {
-    struct metrics_acc *win = metrics_acc_new_window(cp->solver.t_end,
-                                                     vm->has_main ? S_Y : S_X, t_lo, t_hi);
+    struct metrics_acc *win = metrics_acc_new_window(cp->solver.t_end, settle, t_lo, t_hi);
     if (!win)
         return err_set(err, errlen, "%s: out of memory", name);
     struct sim_sink sink;
     struct sim_result res;
     metrics_acc_sink(win, &sink);
-    int rc = ws ? sim_run_in(ws, vm, &cp->input, &cp->solver, &sink, 1, &res, err, errlen)
-                : sim_run(vm, &cp->input, &cp->solver, &sink, 1, &res, err, errlen);
+    int rc = sim_run_in(ws, vm, &cp->input, &cp->solver, &sink, 1, &res, err, errlen);
     if (rc == 0)
         metrics_acc_settle_from(first, win, m);
     else
@@ -123,21 +116,20 @@ enum transient_status transient_run(const struct case_params *cp, const char *na
         metrics_acc_keep(acc, opts->records_kept);
     struct sim_sink sinks[MAX_SINKS];
     size_t n_sinks = gather_sinks(tr, acc, opts, sinks);
-    int rc = opts && opts->ws
-                 ? sim_run_in(opts->ws, &tr->vm, &cp->input, &cp->solver, sinks, n_sinks,
-                              &tr->sim, err, errlen)
-                 : sim_run(&tr->vm, &cp->input, &cp->solver, sinks, n_sinks, &tr->sim, err,
-                           errlen);
+    struct sim_workspace *ws = opts ? opts->ws : NULL;
+    int rc = sim_run_in(ws, &tr->vm, &cp->input, &cp->solver, sinks, n_sinks, &tr->sim, err,
+                        errlen);
     if (rc != 0) {
         metrics_acc_free(acc);
         err_prefix(err, errlen, "case %s: ", name);
         return TRANSIENT_SOLVER;
     }
-    metrics_acc_finish(acc, &tr->sim, &tr->metrics);
-    double t_lo, t_hi;
-    int second_pass = metrics_acc_window(acc, &tr->metrics, &t_lo, &t_hi);
-    int rc2 = second_pass ? settle_again(cp, name, &tr->vm, opts ? opts->ws : NULL, acc, t_lo,
-                                         t_hi, &tr->metrics, err, errlen)
+    int second_pass = metrics_acc_finish(acc, &tr->sim, &tr->metrics);
+    double t_lo = 0.0, t_hi = 0.0;
+    if (second_pass)
+        metrics_acc_window(acc, &tr->metrics, &t_lo, &t_hi);
+    int rc2 = second_pass ? settle_again(cp, name, &tr->vm, ws, settle, acc, t_lo, t_hi,
+                                         &tr->metrics, err, errlen)
                           : 0;
     metrics_acc_free(acc);
     if (rc2 != 0)

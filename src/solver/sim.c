@@ -264,14 +264,6 @@ double sim_step_value(const struct sim_step *st, int i, double t)
     return v;
 }
 
-double sim_step_slope(const struct sim_step *st, int i, double t)
-{
-    double dt = t - st->t_n, v = 0.0;
-    for (int k = st->order; k >= 1; k--)
-        v = v * dt + k * st->c[k][i];
-    return v;
-}
-
 /* The step CVODE just took, as Taylor coefficients c_k = y^(k)(t_n) / k!. */
 static int capture_step(struct cvode_run *cv, const struct valve_modes *modes, double t_lo,
                         double t_hi, struct sim_step *st, char *err, size_t errlen)
@@ -571,7 +563,7 @@ static int handle_root(struct loop *lp, char *err, size_t errlen)
         return -1;
     double *s = N_VGetArrayPointer(lp->cv->state);
     const struct valve_model *vm = lp->ud->vm;
-    lp->res->stroke_excess = fmax(lp->res->stroke_excess, stroke_excess(vm, s));
+    /* (advance() has taken the stroke excess of this state already) */
     double v_before[2] = {s[S_VY], s[S_VX]};
     sim_apply_events(vm, lp->sp, roots, s, &lp->ud->modes, kinds);
     for (int poppet = 0; poppet < 2; poppet++) {
@@ -681,6 +673,8 @@ int sim_run_in(struct sim_workspace *ws, const struct valve_model *vm,
                const struct sim_sink *sinks, size_t n_sinks, struct sim_result *res, char *err,
                size_t errlen)
 {
+    if (!ws)
+        return sim_run(vm, in, sp, sinks, n_sinks, res, err, errlen);
     struct loop lp = {.cv = &ws->cv, .ud = &ws->ud, .sp = sp, .sinks = sinks,
                       .n_sinks = n_sinks, .res = res};
     ws->ud = (struct sim_ctx){.vm = vm, .in = in, .modes = {POPPET_SEATED, POPPET_SEATED}};

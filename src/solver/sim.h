@@ -58,9 +58,8 @@ struct sim_step {
     struct valve_modes modes; /* the poppet modes the step was taken in */
 };
 
-/* State i of a step at time t, and its time derivative. */
+/* State i of a step at time t. */
 double sim_step_value(const struct sim_step *st, int i, double t);
-double sim_step_slope(const struct sim_step *st, int i, double t);
 
 /* What a run hands out. Each callback may be NULL; one that returns nonzero
  * stops the run, with the message it wrote into err. */
@@ -102,7 +101,8 @@ int sim_run(const struct valve_model *vm, const struct input_params *in,
 struct sim_workspace;
 struct sim_workspace *sim_workspace_new(char *err, size_t errlen);
 void sim_workspace_free(struct sim_workspace *ws);
-/* sim_run in a workspace; one workspace serves one run at a time. */
+/* sim_run in a workspace; one workspace serves one run at a time. A NULL
+ * ws is sim_run: a workspace made for this run alone. */
 int sim_run_in(struct sim_workspace *ws, const struct valve_model *vm,
                const struct input_params *in, const struct solver_params *sp,
                const struct sim_sink *sinks, size_t n_sinks, struct sim_result *res, char *err,
