@@ -8,6 +8,8 @@
 
 #include "harness.h"
 #include "io/case.h"
+#include "load.h"
+#include "shell.h"
 
 #define PAPER "cases/valves/paper.ini"
 
@@ -20,11 +22,7 @@ static void write_in(const struct fixture *fx, const char *name, const char *tex
 {
     char path[256];
     snprintf(path, sizeof path, "%s/%s", fx->dir, name);
-    FILE *fp = fopen(path, "w");
-    if (fp) {
-        fputs(text, fp);
-        fclose(fp);
-    }
+    write_file(path, text);
 }
 
 /* Loads the case NAME written with TEXT after a [case] section naming the
@@ -50,13 +48,6 @@ static struct case_def *load_text(const struct fixture *fx, const char *name, co
         return NULL;
     }
     return cd;
-}
-
-static void unload(struct case_def *cd)
-{
-    if (cd)
-        case_free(cd);
-    free(cd);
 }
 
 static size_t index_of(const char *name)
@@ -409,9 +400,6 @@ int main(void)
     test_sweeps(&t, &fx);
     test_base(&t, &fx);
     test_variants(&t);
-    char cmd[128];
-    snprintf(cmd, sizeof cmd, "rm -rf %s", fx.dir);
-    if (system(cmd) != 0)
-        fprintf(stderr, "could not remove %s\n", fx.dir);
+    remove_scratch(fx.dir, "/tmp/prv-test-inputs-");
     return tally_report(&t, "inputs");
 }
