@@ -33,15 +33,6 @@ static void path_in(char *out, size_t outlen, const char *rel)
     snprintf(out, outlen, "%s/%s", root, rel);
 }
 
-static void write_text(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    if (fp) {
-        fputs(text, fp);
-        fclose(fp);
-    }
-}
-
 static int is_file(const char *path)
 {
     struct stat st;
@@ -106,7 +97,7 @@ static void test_commit(struct tally *t)
     if (a && b && c) {
         fputs("t,p\n0,1\n", a);
         fputs("b\n", b);
-        write_text(c, "<svg/>\n");
+        write_file(c, "<svg/>\n");
         path_in(path, sizeof path, "set-ok/a.csv");
         CHECK(t, !exists(path), "nothing in place before the commit");
         CHECK(t, temporaries(dir) == 1, "one temporary folder while the set is open: %d",
@@ -169,7 +160,7 @@ static void test_directory_target(struct tally *t)
     /* A sub-name whose folder is a file. */
     outset_open(&os, dir, err, sizeof err);
     path_in(path, sizeof path, "set-dir/plain");
-    write_text(path, "x");
+    write_file(path, "x");
     CHECK(t, !outset_fopen(&os, "plain/x.csv", err, sizeof err) && strstr(err, "plain: not a folder"),
           "sub-name under a file: %s", err);
     outset_abort(&os);
@@ -196,7 +187,7 @@ static void test_two_folders(struct tally *t)
         fputs("1\n", csv);
     const char *png = outset_tmp_path(&figs, "y.png", err, sizeof err);
     if (png)
-        write_text(png, "png");
+        write_file(png, "png");
     /* x.png was refused when added, so it is the second set's failure. */
     CHECK(t, !outset_tmp_path(&figs, "x.png", err, sizeof err), "x.png refused");
     struct outset *both[2] = {&data, &figs};
@@ -292,13 +283,13 @@ static void test_stale(struct tally *t)
     snprintf(path, sizeof path, "%s/" PRV_TMP_PREFIX "%ld.abc123", dir, dead);
     mkdir(path, 0777);
     snprintf(path, sizeof path, "%s/" PRV_TMP_PREFIX "%ld.abc123/x.csv", dir, dead);
-    write_text(path, "half a file");
+    write_file(path, "half a file");
     snprintf(path, sizeof path, "%s/" PRV_TMP_PREFIX "%ld.y.png", dir, dead);
-    write_text(path, "half a png");
+    write_file(path, "half a png");
     snprintf(path, sizeof path, "%s/" PRV_TMP_PREFIX "%ld.def456", dir, alive);
     mkdir(path, 0777);
     path_in(path, sizeof path, "stale/.prv-tmp-not-ours");
-    write_text(path, "keep");
+    write_file(path, "keep");
     struct outset os;
     CHECK(t, outset_open(&os, dir, err, sizeof err) == 0, "open: %s", err);
     outset_abort(&os);
@@ -319,7 +310,7 @@ static void test_atomic(struct tally *t)
     CHECK(t, atomic_open(&af, dir) != 0 && strstr(af.error, "not a regular file (a directory)"),
           "a directory: %s", af.error);
     path_in(path, sizeof path, "atomic/target");
-    write_text(path, "old");
+    write_file(path, "old");
     path_in(link, sizeof link, "atomic/link");
     if (symlink(path, link) == 0)
         CHECK(t, atomic_open(&af, link) != 0 && strstr(af.error, "(a symbolic link)"),
@@ -476,9 +467,9 @@ static void test_figdiff_dir(struct tally *t)
     snprintf(path, sizeof path, "%s/index.html", diff);
     mkdir(path, 0777);
     snprintf(path, sizeof path, "%s/a.csv", ref);
-    write_text(path, "x [bar]\n1\n");
+    write_file(path, "x [bar]\n1\n");
     snprintf(path, sizeof path, "%s/a.csv", new);
-    write_text(path, "x [bar]\n2\n");
+    write_file(path, "x [bar]\n2\n");
     snprintf(cmd, sizeof cmd, "%s figdiff %s %s --diff-dir %s", prv_bin(), ref, new, diff);
     run_sh(cmd, &r);
     CHECK(t, r.exit_code == PRV_EXIT_IO, "exit 4 (cannot write), got %d: %s", r.exit_code, r.text);
