@@ -24,6 +24,7 @@
 #include "analysis/transient.h"
 #include "harness.h"
 #include "load.h"
+#include "shell.h"
 #include "util/prv_math.h"
 
 #define CASE_100 "cases/transient-100bar.ini"
@@ -224,12 +225,6 @@ static void test_breakpoints(struct tally *t)
 }
 
 /* ---- Through bin/prv ------------------------------------------------------------ */
-
-static const char *prv_bin(void)
-{
-    const char *bin = getenv("PRV_BIN");
-    return bin ? bin : "bin/prv";
-}
 
 /* Runs bin/prv with ARGS (argv, NULL-terminated); the child's exit code and
  * its peak resident memory in kB. */
