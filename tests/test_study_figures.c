@@ -4,7 +4,6 @@
  *
  * Files go to a fresh temporary folder that is removed afterwards, or to
  * $PRV_STUDYFIG_DIR when set (kept, for looking at the figures). */
-#include <dirent.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -95,18 +94,8 @@ struct folder {
 
 static void folder_clear(const struct folder *f)
 {
-    if (f->keep)
-        return;
-    DIR *dp = opendir(f->dir);
-    for (struct dirent *e = dp ? readdir(dp) : NULL; e; e = readdir(dp)) {
-        char path[600];
-        snprintf(path, sizeof path, "%s/%s", f->dir, e->d_name);
-        if (e->d_name[0] != '.')
-            remove(path);
-    }
-    if (dp)
-        closedir(dp);
-    rmdir(f->dir);
+    if (!f->keep)
+        remove_scratch(f->dir, "/tmp/prv_test_studyfig_");
 }
 
 static int exists(const struct folder *f, const char *name)
@@ -368,18 +357,6 @@ static void test_mc_absent(struct tally *t, const struct folder *f)
         CHECK(t, rows.n == 0, "%d rows of ζ against h", rows.n);
 }
 
-static unsigned char *slurp(const struct folder *f, const char *name, size_t *len)
-{
-    char path[600];
-    snprintf(path, sizeof path, "%s/%s", f->dir, name);
-    FILE *fp = fopen(path, "rb");
-    unsigned char *buf = fp ? malloc(1 << 20) : NULL;
-    *len = buf ? fread(buf, 1, 1 << 20, fp) : 0;
-    if (fp)
-        fclose(fp);
-    return buf;
-}
-
 /* The same study rendered again gives the same bytes. */
 static void test_mc_again(struct tally *t, const struct folder *f, const struct fake_study *fs,
                           const char *const *measures, size_t n)
@@ -391,8 +368,11 @@ static void test_mc_again(struct tally *t, const struct folder *f, const struct 
     const char *names[] = {"mc-hist-t_settle_ms.csv", "mc-hist-t_settle_ms.svg",
                            "mc-scatter-t_settle_ms-h.svg", "mc-hist-t_settle_ms.png"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-        size_t na, nb;
-        unsigned char *a = slurp(f, names[i], &na), *b = slurp(&again, names[i], &nb);
+        char pa[600], pb[600];
+        snprintf(pa, sizeof pa, "%s/%s", f->dir, names[i]);
+        snprintf(pb, sizeof pb, "%s/%s", again.dir, names[i]);
+        size_t na = 0, nb = 0;
+        char *a = slurp_file(pa, &na), *b = slurp_file(pb, &nb);
         CHECK(t, a && b && na > 0 && na == nb && memcmp(a, b, na) == 0,
               "%s differs between two renders", names[i]);
         free(a);
