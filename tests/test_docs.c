@@ -23,6 +23,7 @@
 #include "cli/commands.h"
 #include "harness.h"
 #include "load.h"
+#include "shell.h"
 
 /* Needles are split in two so that this file does not contain them. */
 static const char *const OUTSIDE[] = {
@@ -68,16 +69,6 @@ static char *slurp(FILE *fp, size_t *len)
         buf[n] = '\0';
     *len = n;
     return buf;
-}
-
-static char *read_text(const char *path, size_t *len)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
-    char *text = slurp(fp, len);
-    fclose(fp);
-    return text;
 }
 
 static int is_binary(const char *buf, size_t len)
@@ -359,7 +350,7 @@ static char *repository_files(size_t *len)
 static void check_file(struct tally *t, const char *path, const struct doc_index *ix)
 {
     size_t len;
-    char *text = read_text(path, &len);
+    char *text = slurp_file(path, &len);
     if (!text || is_binary(text, len)) {
         free(text); /* deleted in the work tree, or a PNG: nothing to read */
         return;
@@ -372,7 +363,7 @@ static void check_file(struct tally *t, const char *path, const struct doc_index
 
 static void test_repository(struct tally *t, const struct doc_index *ix)
 {
-    size_t len;
+    size_t len = 0;
     char *files = repository_files(&len);
     CHECK(t, files && len > 0, "git ls-files lists the repository (run from its top)");
     int n = 0, has_model = 0;
@@ -525,13 +516,12 @@ static int has_line(const char *text, const char *want)
 
 static void test_licence_and_citation(struct tally *t)
 {
-    size_t len;
-    char *licence = read_text("LICENSE", &len);
+    char *licence = slurp_file("LICENSE", NULL);
     CHECK(t, licence && strstr(licence, "GNU GENERAL PUBLIC LICENSE") &&
                  strstr(licence, "Version 3, 29 June 2007"),
           "LICENSE is the GNU GPL, version 3");
     free(licence);
-    char *cff = read_text("CITATION.cff", &len);
+    char *cff = slurp_file("CITATION.cff", NULL);
     char version[64];
     snprintf(version, sizeof version, "version: %s", PRV_VERSION);
     CHECK(t, cff && has_line(cff, "cff-version: 1.2.0"), "CITATION.cff is CFF 1.2.0");
@@ -549,8 +539,7 @@ int main(void)
     struct tally t = {0};
     test_scanners(&t);
 
-    size_t len;
-    char *doc = read_text(MODEL_PATH, &len);
+    char *doc = slurp_file(MODEL_PATH, NULL);
     CHECK(&t, doc != NULL, "%s can be read (run from the repository's top)", MODEL_PATH);
     if (doc) {
         struct doc_index ix;
