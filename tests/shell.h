@@ -1,12 +1,14 @@
 /* shell.h — bin/prv from a test: a shell command's output and exit code,
- * "prv ARGS" the same way, a test's input file written, and the removal of
- * a test's scratch folder. PRV_BIN (set by tests/run.sh) names the binary. */
+ * "prv ARGS" the same way, a test's input file written, whether a path
+ * exists, and the removal of a test's scratch folder. PRV_BIN (set by
+ * tests/run.sh) names the binary. */
 #ifndef PRV_TEST_SHELL_H
 #define PRV_TEST_SHELL_H
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 struct run_out {
@@ -72,6 +74,13 @@ static inline void write_file(const char *path, const char *text)
         fputs(text, fp);
         fclose(fp);
     }
+}
+
+/* Whether PATH names anything (a link is followed). */
+static inline int file_exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
 }
 
 /* rm -rf DIR, when DIR starts with PREFIX (a guard against a bad path). */

@@ -121,12 +121,6 @@ static const struct bad_case bad_cases[] = {
      {"bad.ini:5: [input] table_file:", "badflow.csv:3:", "expected two numbers"}},
 };
 
-static int file_exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
 static void test_bad_cases(struct tally *t, const char *dir)
 {
     char valve[512], bad[512], args[1536], out_dir[512], csv[600];

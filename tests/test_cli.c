@@ -14,12 +14,6 @@
 #include "shell.h"
 #include "util/exitcode.h"
 
-static int file_exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
 /* The command names, from `prv help --commands`, one per line. */
 static int command_names(char names[][32], int max)
 {

@@ -4,7 +4,6 @@
  * are reported. */
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include "harness.h"
@@ -39,12 +38,6 @@ static int count_lines_with(const char *text, const char *needle)
     return n;
 }
 
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
 int main(void)
 {
     struct tally t = {0};
@@ -71,9 +64,9 @@ int main(void)
           out.text);
     CHECK(&t, strstr(out.text, "transient-100bar-pressures.png") != NULL, "pressures named");
     snprintf(path, sizeof path, "%s/diff1/index.html", dir);
-    CHECK(&t, exists(path), "index.html written");
+    CHECK(&t, file_exists(path), "index.html written");
     snprintf(path, sizeof path, "%s/diff1/transient-100bar-pressures-diff.png", dir);
-    CHECK(&t, exists(path), "diff image written");
+    CHECK(&t, file_exists(path), "diff image written");
 
     /* A reference missing from the new render, and a new figure not in figures/ */
     snprintf(cmd, sizeof cmd, "rm %s/same/static-100bar-pq.png && cp %s/same/transient-100bar-pq.png "

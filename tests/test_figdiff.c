@@ -88,8 +88,7 @@ static int write_text(const char *rel, const char *text)
 static int exists(const char *rel)
 {
     char p[512];
-    struct stat st;
-    return stat(path_in(p, sizeof p, rel), &st) == 0;
+    return file_exists(path_in(p, sizeof p, rel));
 }
 
 static char *slurp_stream(FILE *f)

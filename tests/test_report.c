@@ -49,12 +49,6 @@ static void write_text(const char *rel, const char *text)
     }
 }
 
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
 /* ---- Fixtures -------------------------------------------------------------- */
 
 struct fixture_case {
@@ -472,7 +466,7 @@ static void fails(struct tally *t, const char *what, const char *source, int lin
     CHECK(t, strstr(err, needle) != NULL, "%s: '%s' does not name line %d", what, err, line);
     CHECK(t, strstr(err, want) != NULL, "%s: '%s' lacks '%s'", what, err, want);
     path_in(out, sizeof out, "out/bad.html");
-    CHECK(t, !exists(out), "%s: a report was written", what);
+    CHECK(t, !file_exists(out), "%s: a report was written", what);
 }
 
 /* A measures: list longer than the study table's buffer is refused; it was
@@ -561,7 +555,7 @@ static void test_command(struct tally *t)
                     "-o", out, NULL};
     setenv("SOURCE_DATE_EPOCH", "1714521600", 1);
     CHECK(t, cmd_report(10, argv) == 0, "prv report exits 0");
-    CHECK(t, exists(out), "prv report writes -o, creating its directory");
+    CHECK(t, file_exists(out), "prv report writes -o, creating its directory");
     char *bad_argv[] = {"report", source, "--data", data, NULL};
     CHECK(t, cmd_report(4, bad_argv) == 1, "missing options exit 1");
     unsetenv("SOURCE_DATE_EPOCH");

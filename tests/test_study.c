@@ -6,7 +6,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <jansson.h>
@@ -30,12 +29,6 @@ static void write_study(const char *name, const char *body)
     size_t n = strlen(text);
     snprintf(text + n, sizeof text - n, "%s", body);
     write_file(path, text);
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
 }
 
 struct bad_study {
@@ -81,7 +74,7 @@ static void test_bad_studies(struct tally *t)
         for (int k = 0; k < 3 && bad[i].expect[k]; k++)
             CHECK(t, strstr(out.text, bad[i].expect[k]) != NULL, "%s: '%s' in: %s",
                   bad[i].what, bad[i].expect[k], out.text);
-        CHECK(t, !exists(out_dir), "%s: nothing written", bad[i].what);
+        CHECK(t, !file_exists(out_dir), "%s: nothing written", bad[i].what);
     }
 }
 
