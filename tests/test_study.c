@@ -31,6 +31,21 @@ static void write_study(const char *name, const char *body)
     write_file(path, text);
 }
 
+/* Writes the study NAME.ini with BODY and runs it to NAME-out with t_end =
+ * 150 ms (what prv said in OUT); returns its table, NAME-out/NAME.study.csv,
+ * or NULL when there is none. The table's path goes to PATH. */
+static char *run_study(const char *name, const char *body, struct run_out *out, char *path,
+                       size_t pathlen)
+{
+    char args[1200];
+    write_study(name, body);
+    snprintf(args, sizeof args, "study %s/%s.ini -o %s/%s-out --set t_end=150ms", dir, name, dir,
+             name);
+    run_prv(args, out);
+    snprintf(path, pathlen, "%s/%s-out/%s.study.csv", dir, name, name);
+    return slurp_file(path, NULL);
+}
+
 struct bad_study {
     const char *what, *body;
     const char *expect[3];
@@ -81,15 +96,12 @@ static void test_bad_studies(struct tally *t)
 /* A p_set the spring cannot reach fails its runs, which keep their rows. */
 static void test_failing_run(struct tally *t)
 {
-    write_study("fails", "design = grid\n[vary]\nh = 0.04 mm, 0.06 mm\n[grid]\n"
-                         "p_set = 100 bar, 2000 bar\n");
-    char args[1200], path[700];
-    snprintf(args, sizeof args, "study %s/fails.ini -o %s/fails-out --set t_end=150ms", dir, dir);
     struct run_out out;
-    run_prv(args, &out);
+    char path[700];
+    char *table = run_study("fails", "design = grid\n[vary]\nh = 0.04 mm, 0.06 mm\n[grid]\n"
+                                     "p_set = 100 bar, 2000 bar\n",
+                            &out, path, sizeof path);
     CHECK(t, out.exit_code == 2, "some runs failed: exit %d: %s", out.exit_code, out.text);
-    snprintf(path, sizeof path, "%s/fails-out/fails.study.csv", dir);
-    char *table = slurp_file(path, NULL);
     CHECK(t, table != NULL, "the table is written: %s", path);
     if (!table)
         return;
@@ -110,15 +122,12 @@ static void test_failing_run(struct tally *t)
  * with the rule as its status: h = 0.05 mm does not fit a 0.08 mm spool. */
 static void test_rule_per_run(struct tally *t)
 {
-    write_study("rule", "design = grid\n[vary]\nd_s = 0.08 mm, 4 mm\n");
-    char args[1200], path[700];
-    snprintf(args, sizeof args, "study %s/rule.ini -o %s/rule-out --set t_end=150ms", dir, dir);
     struct run_out out;
-    run_prv(args, &out);
+    char path[700];
+    char *table = run_study("rule", "design = grid\n[vary]\nd_s = 0.08 mm, 4 mm\n", &out, path,
+                            sizeof path);
     CHECK(t, out.exit_code == 2, "the run that breaks the rule failed: exit %d: %s",
           out.exit_code, out.text);
-    snprintf(path, sizeof path, "%s/rule-out/rule.study.csv", dir);
-    char *table = slurp_file(path, NULL);
     CHECK(t, table && strstr(table, "\"h: 0.05 mm must be less than d_s/2 = 0.04 mm\"\n") &&
                  strstr(table, ",ok\n"),
           "its status names the rule, the other run is ok: %s", table ? table : "(none)");
@@ -128,15 +137,12 @@ static void test_rule_per_run(struct tally *t)
 /* Runs r = outer point major, design run minor; the last key fastest. */
 static void test_grid_order(struct tally *t)
 {
-    write_study("order", "design = grid\n[vary]\nh = range 0.04 mm 0.06 mm 3\n"
-                         "V1 = 1.5 L, 2 L\n[grid]\np_set = 100 bar, 192 bar\n");
-    char args[1200], path[700];
-    snprintf(args, sizeof args, "study %s/order.ini -o %s/order-out --set t_end=150ms", dir, dir);
     struct run_out out;
-    run_prv(args, &out);
+    char path[700];
+    char *table = run_study("order", "design = grid\n[vary]\nh = range 0.04 mm 0.06 mm 3\n"
+                                     "V1 = 1.5 L, 2 L\n[grid]\np_set = 100 bar, 192 bar\n",
+                            &out, path, sizeof path);
     CHECK(t, out.exit_code == 0, "grid study: exit %d: %s", out.exit_code, out.text);
-    snprintf(path, sizeof path, "%s/order-out/order.study.csv", dir);
-    char *table = slurp_file(path, NULL);
     if (!table)
         return;
     static const char *const starts[] = {"1,0.04,1.5,100,", "2,0.04,2,100,", "3,0.05,1.5,100,",
