@@ -142,54 +142,53 @@ static void test_continuation(struct tally *t, struct fixture *fx)
                        "bad %d", 3);
     CHECK(t, strstr(err, "test.ini:6: [spool] h: bad 3") != NULL, "fail names line 6: %s", err);
     ini_doc_free(&doc);
-
-    CHECK(t, read_text(fx, "[a]\nk = 1,\n[b]\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:3: [a] k: line 2 ends with ','") &&
-                 strstr(err, "starts a section"), "into a section: %s", err);
-    ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a]\nk = 1;\nj = 2\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:3: [a] k:") && strstr(err, "starts a key"),
-          "into a key: %s", err);
-    ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a]\nk = 1,\n; only a comment\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:2: [a] k:") && strstr(err, "the file ends"),
-          "to the end: %s", err);
-    ini_doc_free(&doc);
 }
+
+struct bad_text {
+    const char *what;
+    const char *text;
+    const char *expect[3]; /* substrings of the message */
+};
+
+static const struct bad_text bad_texts[] = {
+    /* A continuation with nothing to continue into. */
+    {"into a section", "[a]\nk = 1,\n[b]\n",
+     {"test.ini:3: [a] k: line 2 ends with ','", "starts a section"}},
+    {"into a key", "[a]\nk = 1;\nj = 2\n", {"test.ini:3: [a] k:", "starts a key"}},
+    {"to the end", "[a]\nk = 1,\n; only a comment\n", {"test.ini:2: [a] k:", "the file ends"}},
+    /* Lines that are not INI. */
+    {"an indented line is no continuation", "[a]\nk = 1\n  2\n",
+     {"test.ini:3: syntax error", "an indented line does not continue"}},
+    {"unclosed section", "[a\n", {"test.ini:1: syntax error"}},
+    {"text after ']'", "[a] k = 1\n", {"test.ini:1: 'k = 1' after '[a]'"}},
+    {"no key", "[a]\n = 1\n", {"test.ini:2: a key is missing"}},
+    {"duplicate across sections", "[a]\nk = 1\n[b]\nk = 2\n[a]\n\nk = 3\n",
+     {"test.ini:7: [a] k: duplicate key (first set on line 2)"}},
+    {"control", "[a]\nk = \x1b[1m\n", {"test.ini:2: control character 0x1b"}},
+};
 
 static void test_errors(struct tally *t, struct fixture *fx)
 {
     char err[1024];
     struct ini_doc doc;
-    CHECK(t, read_text(fx, "[a]\nk = 1\n  2\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:3: syntax error") &&
-                 strstr(err, "an indented line does not continue"),
-          "an indented line is no continuation: %s", err);
-    ini_doc_free(&doc);
+    for (size_t i = 0; i < sizeof bad_texts / sizeof bad_texts[0]; i++) {
+        const struct bad_text *bt = &bad_texts[i];
+        int refused = read_text(fx, bt->text, &doc, err, sizeof err) == -1;
+        for (int k = 0; refused && k < 3 && bt->expect[k]; k++)
+            refused = strstr(err, bt->expect[k]) != NULL;
+        CHECK(t, refused, "%s: %s", bt->what, err);
+        ini_doc_free(&doc);
+    }
+    /* A syntax error that is not the indented line's. */
     CHECK(t, read_text(fx, "[a]\nk = 1\nno equals here\n", &doc, err, sizeof err) == -1 &&
                  strstr(err, "test.ini:3: syntax error") && !strstr(err, "indented"),
           "syntax error: %s", err);
     ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:1: syntax error"), "unclosed section: %s", err);
-    ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a] k = 1\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:1: 'k = 1' after '[a]'"), "text after ']': %s", err);
-    ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a]\n = 1\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:2: a key is missing"), "no key: %s", err);
-    ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a]\nk = 1\n[b]\nk = 2\n[a]\n\nk = 3\n", &doc, err, sizeof err) ==
-                     -1 && strstr(err, "test.ini:7: [a] k: duplicate key (first set on line 2)"),
-          "duplicate across sections: %s", err);
-    ini_doc_free(&doc);
+    /* Written with its length: the NUL would end a string. */
     const char nul[] = "[a]\nk = 1\0 2\n";
     write_bytes(fx->path, nul, sizeof nul - 1);
     CHECK(t, ini_doc_read(&doc, fx->path, err, sizeof err) == -1 &&
                  strstr(err, "test.ini:2: a NUL byte"), "NUL: %s", err);
-    ini_doc_free(&doc);
-    CHECK(t, read_text(fx, "[a]\nk = \x1b[1m\n", &doc, err, sizeof err) == -1 &&
-                 strstr(err, "test.ini:2: control character 0x1b"), "control: %s", err);
     ini_doc_free(&doc);
 }
 
