@@ -301,36 +301,33 @@ static void test_base(struct tally *t, const struct fixture *fx)
           "d_a refitted here is not calibrated, d_b still is: %s", err);
     case_free(cd);
     /* Errors name the files. */
-    write_in(fx, "a.ini", "[valve]\nbase = b.ini\n");
+    static const struct {
+        const char *what, *file, *text;
+        const char *expect[4]; /* substrings of the message */
+    } bad[] = {
+        {"a cycle", "a.ini", "[valve]\nbase = b.ini\n", /* b.ini is written below */
+         {"b.ini:3: [valve] base:", "a.ini -> ", "b.ini -> ", "is a cycle"}},
+        {"a file that extends itself", "self.ini", "[valve]\nbase = ./self.ini\n",
+         {"is a cycle"}},
+        {"a missing base", "lost.ini", "[valve]\n\nbase = nowhere.ini\n",
+         {"lost.ini:3: [valve] base:", "nowhere.ini: cannot open"}},
+        {"a folder as base", "dirbase.ini", "[valve]\nbase = .\n",
+         {"dirbase.ini:2: [valve] base:", "(a directory)"}},
+        {"a base outside [valve]", "top-base.ini", "base = mid.ini\n",
+         {"top-base.ini:1: base: belongs in section [valve]"}},
+        {"calibrated names a value the file does not set", "unset.ini",
+         "[valve]\ncalibrated = d_a Cd\nCd = 0.6\n",
+         {"unset.ini:2: [valve] calibrated: 'd_a' is not set in this file"}},
+    };
     write_in(fx, "b.ini", "[valve]\nvariant = no-spool\nbase = a.ini\n");
-    snprintf(path, sizeof path, "%s/a.ini", fx->dir);
-    CHECK(t, case_load_valve(path, cd, err, sizeof err) != 0 &&
-                 strstr(err, "b.ini:3: [valve] base:") && strstr(err, "a.ini -> ") &&
-                 strstr(err, "b.ini -> ") && strstr(err, "is a cycle"), "a cycle: %s", err);
-    write_in(fx, "self.ini", "[valve]\nbase = ./self.ini\n");
-    snprintf(path, sizeof path, "%s/self.ini", fx->dir);
-    CHECK(t, case_load_valve(path, cd, err, sizeof err) != 0 && strstr(err, "is a cycle"),
-          "a file that extends itself: %s", err);
-    write_in(fx, "lost.ini", "[valve]\n\nbase = nowhere.ini\n");
-    snprintf(path, sizeof path, "%s/lost.ini", fx->dir);
-    CHECK(t, case_load_valve(path, cd, err, sizeof err) != 0 &&
-                 strstr(err, "lost.ini:3: [valve] base:") &&
-                 strstr(err, "nowhere.ini: cannot open"),
-          "a missing base: %s", err);
-    write_in(fx, "dirbase.ini", "[valve]\nbase = .\n");
-    snprintf(path, sizeof path, "%s/dirbase.ini", fx->dir);
-    CHECK(t, case_load_valve(path, cd, err, sizeof err) != 0 &&
-                 strstr(err, "dirbase.ini:2: [valve] base:") && strstr(err, "(a directory)"),
-          "a folder as base: %s", err);
-    write_in(fx, "top-base.ini", "base = mid.ini\n");
-    snprintf(path, sizeof path, "%s/top-base.ini", fx->dir);
-    CHECK(t, case_load_valve(path, cd, err, sizeof err) != 0 &&
-                 strstr(err, "top-base.ini:1: base: belongs in section [valve]"), "%s", err);
-    write_in(fx, "unset.ini", "[valve]\ncalibrated = d_a Cd\nCd = 0.6\n");
-    snprintf(path, sizeof path, "%s/unset.ini", fx->dir);
-    CHECK(t, case_load_valve(path, cd, err, sizeof err) != 0 &&
-                 strstr(err, "unset.ini:2: [valve] calibrated: 'd_a' is not set in this file"),
-          "calibrated names a value the file does not set: %s", err);
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        write_in(fx, bad[i].file, bad[i].text);
+        snprintf(path, sizeof path, "%s/%s", fx->dir, bad[i].file);
+        int refused = case_load_valve(path, cd, err, sizeof err) != 0;
+        for (int k = 0; refused && k < 4 && bad[i].expect[k]; k++)
+            refused = strstr(err, bad[i].expect[k]) != NULL;
+        CHECK(t, refused, "%s: %s", bad[i].what, err);
+    }
     free(cd);
 }
 
