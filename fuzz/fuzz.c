@@ -4,6 +4,7 @@
 #include "fuzz.h"
 
 #include <errno.h>
+#include <stdarg.h>
 #include <fcntl.h>
 #include <ftw.h>
 #include <limits.h>
@@ -169,9 +170,13 @@ void fuzz_metrics(struct metrics *m, double scale)
     }
 }
 
-static void breach(const char *file, const char *what, const char *name)
+void fuzz_finding(const char *fmt, ...)
 {
-    fprintf(stderr, "fuzz: %s loaded with %s %s\n", file, what, name);
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
     abort();
 }
 
@@ -182,20 +187,20 @@ void fuzz_check_params(const char *file, const struct case_params *cp)
     for (size_t i = 0; i < n; i++)
         if (t[i].kind != UK_CHOICE && t[i].kind != UK_TABLE && t[i].kind != UK_PRESSURE_LIST &&
             !param_in_range(&t[i], param_get(cp, &t[i])))
-            breach(file, "a value out of range:", t[i].name);
+            fuzz_finding("fuzz: %s loaded with a value out of range: %s", file, t[i].name);
     const struct valve_params *v = &cp->valve;
     if (v->variant == VARIANT_TWO_STAGE && !(v->h < v->d_s / 2 && v->d_s < v->d_p))
-        breach(file, "a spool that does not fit:", "h, d_s, d_p");
+        fuzz_finding("fuzz: %s loaded with a spool that does not fit: h, d_s, d_p", file);
     const struct solver_params *s = &cp->solver;
     if (!(s->dt_out <= s->t_end && s->dt_out >= s->t_end / 1e7))
-        breach(file, "an output step out of its rule:", "dt_out");
+        fuzz_finding("fuzz: %s loaded with an output step out of its rule: dt_out", file);
     const struct input_params *in = &cp->input;
     const struct param_def *q1 = param_find("Q1");
     for (int i = 0; in->profile == INPUT_TABLE && i < in->n_table; i++)
         if (!(in->table_t[i] >= 0 && in->table_t[i] <= s->t_end) ||
             (i > 0 && !(in->table_t[i] > in->table_t[i - 1])) ||
             !param_in_range(q1, in->table_Q[i]))
-            breach(file, "a bad point in its table:", "table");
+            fuzz_finding("fuzz: %s loaded with a bad point in its table: table", file);
 }
 
 void fuzz_check_case(const struct case_def *cd)

@@ -31,6 +31,7 @@
 
 #include "analysis/metrics.h"
 #include "io/case.h"
+#include "util/error.h"
 
 #define FUZZ_PATH_MAX 4096
 
@@ -65,6 +66,11 @@ int fuzz_lines(char *text, char **words, int max);
  * measure of analysis/measures.h a distinct small value times SCALE, every
  * fifth absent (NAN), the same each time. */
 void fuzz_metrics(struct metrics *m, double scale);
+
+/* A finding: prints FMT with its arguments (printf's; the message starts
+ * with the target's name, "fuzz_NAME: ") and a newline on stderr, and
+ * aborts, which libFuzzer keeps as a crash with its input. */
+_Noreturn void fuzz_finding(const char *fmt, ...) PRV_PRINTF(1, 2);
 
 /* The contract of io/case.h on parameters that loaded (from FILE): every
  * number in its parameter's range, the cross rules (h < d_s/2 and d_s < d_p

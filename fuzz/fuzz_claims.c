@@ -16,12 +16,6 @@
 #include "report/inputs.h"
 #include "report_data.h"
 
-static void breach(const char *what, const char *id)
-{
-    fprintf(stderr, "fuzz_claims: %s '%s'\n", what, id ? id : "(none)");
-    abort();
-}
-
 /* The table of the block; every claim of rc then has its verdict. */
 static void table(const struct report_claims *rc, int read_ok)
 {
@@ -30,10 +24,13 @@ static void table(const struct report_claims *rc, int read_ok)
     int built = fuzz_claims_table("file: fuzz-claims.ini\ncsv: claims.csv\nname: claims\n", &in,
                                   &e) == 0;
     if (built && !read_ok)
-        breach("a table was built from a file that does not read:", e.msg);
-    for (size_t i = 0; built && i < report_claims_count(rc); i++)
-        if (!report_inputs_verdict(&in, report_claims_get(rc, i, "id")))
-            breach("no verdict for claim", report_claims_get(rc, i, "id"));
+        fuzz_finding("fuzz_claims: a table was built from a file that does not read: '%s'",
+                     e.msg);
+    for (size_t i = 0; built && i < report_claims_count(rc); i++) {
+        const char *id = report_claims_get(rc, i, "id");
+        if (!report_inputs_verdict(&in, id))
+            fuzz_finding("fuzz_claims: no verdict for claim '%s'", id ? id : "(none)");
+    }
     report_inputs_free(&in);
 }
 
@@ -47,7 +44,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (size_t i = 0; read_ok && i < report_claims_count(&rc); i++) {
         const char *id = report_claims_get(&rc, i, "id");
         if (!id || !report_claims_get(&rc, i, "claim") || !report_claims_get(&rc, i, "test"))
-            breach("a claim read without its id, claim or test:", id);
+            fuzz_finding("fuzz_claims: a claim read without its id, claim or test: '%s'",
+                         id ? id : "(none)");
     }
     table(&rc, read_ok);
     report_claims_free(&rc);

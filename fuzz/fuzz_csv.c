@@ -38,10 +38,8 @@ static void compare(const char *ref, const char *in, const struct figdiff_option
     struct figdiff_csv_result res;
     figdiff_csv(ref, in, opt, &res);
     for (size_t j = 0; itself && res.max_diff && j < res.ncols; j++)
-        if (res.max_diff[j] != 0) {
-            fprintf(stderr, "fuzz_csv: a number differs from itself: %s\n", res.message);
-            abort();
-        }
+        if (res.max_diff[j] != 0)
+            fuzz_finding("fuzz_csv: a number differs from itself: %s", res.message);
     figdiff_csv_result_free(&res);
 }
 

@@ -33,10 +33,8 @@ static void check_keys(const struct report_json *j)
         keys[i] = j->entries[i].key;
     qsort(keys, j->n, sizeof *keys, by_text);
     for (size_t i = 1; i < j->n; i++)
-        if (!strcmp(keys[i - 1], keys[i])) {
-            fprintf(stderr, "fuzz_json: the key '%s' is in the list twice\n", keys[i]);
-            abort();
-        }
+        if (!strcmp(keys[i - 1], keys[i]))
+            fuzz_finding("fuzz_json: the key '%s' is in the list twice", keys[i]);
     free(keys);
 }
 

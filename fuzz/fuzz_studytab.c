@@ -26,12 +26,6 @@ static const char claims[] =
     "test = spread fuzz.zeta_lin >= 25 where p_set = 100 and b_p = 160,\n"
     "       spread fuzz.t_settle_ms >= 1\n";
 
-static void breach(const char *what, const char *name)
-{
-    fprintf(stderr, "fuzz_studytab: %s '%s'\n", what, name);
-    abort();
-}
-
 static void read_back(const struct studytab *st)
 {
     char key[1024], unit[64];
@@ -42,17 +36,18 @@ static void read_back(const struct studytab *st)
             *blank = '\0';
         int found = studytab_col(st, key);
         if (key[0] && (found < 0 || (size_t)found > c))
-            breach("no column for the key of", st->cols[c]);
+            fuzz_finding("fuzz_studytab: no column for the key of '%s'", st->cols[c]);
         studytab_col_unit(st, (int)c, unit, sizeof unit);
     }
     for (size_t r = 0; r < st->n_rows; r++)
         for (size_t c = 0; c + 1 < st->n_cols; c++) {
             double v = st->cells[r * st->n_cols + c];
             if (isfinite(v) && !studytab_row_has(st, r, (int)c, v))
-                breach("a cell not found in its row, column", st->cols[c]);
+                fuzz_finding("fuzz_studytab: a cell not found in its row, column '%s'",
+                             st->cols[c]);
             const char *word = st->words[r * st->n_cols + c];
             if (word && !studytab_row_is(st, r, (int)c, word))
-                breach("a word not found in its row:", word);
+                fuzz_finding("fuzz_studytab: a word not found in its row: '%s'", word);
         }
 }
 

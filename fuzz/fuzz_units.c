@@ -13,12 +13,6 @@
 #include "fuzz.h"
 #include "model/units.h"
 
-static void breach(const char *what, const char *text)
-{
-    fprintf(stderr, "fuzz_units: %s for '%s'\n", what, text);
-    abort();
-}
-
 static void parse_every_kind(const char *text)
 {
     for (int k = UK_NONE; k <= UK_PRESSURE_LIST; k++) {
@@ -26,13 +20,14 @@ static void parse_every_kind(const char *text)
         char err[512] = "";
         if (units_parse(text, (enum unit_kind)k, &si, err, sizeof err) == 0) {
             if (!isfinite(si))
-                breach("a value that is not finite was accepted", text);
+                fuzz_finding("fuzz_units: a value that is not finite was accepted for '%s'",
+                             text);
         } else if (!err[0]) {
-            breach("a refusal without a message", text);
+            fuzz_finding("fuzz_units: a refusal without a message for '%s'", text);
         }
         double f = units_factor((enum unit_kind)k, text);
         if (!(f >= 0) || !isfinite(f))
-            breach("a unit factor that is not finite and >= 0", text);
+            fuzz_finding("fuzz_units: a unit factor that is not finite and >= 0 for '%s'", text);
     }
 }
 
@@ -44,9 +39,9 @@ static void parse_counts(const char *text)
         char err[512] = "";
         if (units_parse_count(text, ranges[i][0], ranges[i][1], &count, err, sizeof err) == 0) {
             if (count < ranges[i][0] || count > ranges[i][1])
-                breach("a count out of its range was accepted", text);
+                fuzz_finding("fuzz_units: a count out of its range was accepted for '%s'", text);
         } else if (!err[0]) {
-            breach("a refusal without a message", text);
+            fuzz_finding("fuzz_units: a refusal without a message for '%s'", text);
         }
     }
 }
