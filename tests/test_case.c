@@ -13,6 +13,7 @@
 #include "harness.h"
 #include "shell.h"
 #include "io/case.h"
+#include "load.h"
 
 static void write_in(const char *dir, const char *name, const char *text)
 {
@@ -209,8 +210,7 @@ static void test_set_option(struct tally *t, const char *dir)
     CHECK_NEAR(t, cd->params.solver.t_end, 5e-3, 1e-15, "t_end from the case");
     CHECK_NEAR(t, cd->params.valve.p_set, 100e5, 1e-6, "p_set from the valve file");
     CHECK(t, strcmp(cd->name, "good") == 0, "case name %s", cd->name);
-    case_free(cd);
-    free(cd);
+    unload(cd);
 }
 
 static void test_cli_basics(struct tally *t)

@@ -280,9 +280,9 @@ static void test_exit_codes(struct tally *t, const char *dir)
 /* README's table of exit codes says what `prv --help` says. */
 static void test_readme_table(struct tally *t)
 {
-    struct run_out help, readme;
+    struct run_out help;
     run_prv("--help", &help);
-    run_sh("cat README.md", &readme);
+    char *readme = slurp_file("README.md", NULL);
     char *table = strstr(help.text, "Exit status:\n");
     CHECK(t, table != NULL, "--help has an exit status table");
     int rows = 0;
@@ -292,10 +292,11 @@ static void test_readme_table(struct tally *t)
             break;
         char row[256];
         snprintf(row, sizeof row, "| %d | %s |", code, line + skip);
-        CHECK(t, strstr(readme.text, row) != NULL, "README has the row '%s'", row);
+        CHECK(t, readme && strstr(readme, row) != NULL, "README has the row '%s'", row);
         rows++;
     }
     CHECK(t, rows == 7, "seven exit codes, 0 to 4, 130 and 143: %d", rows);
+    free(readme);
 }
 
 int main(void)

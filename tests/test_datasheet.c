@@ -384,12 +384,9 @@ static void test_stamp(struct tally *t, const char *dir)
         CHECK(t, dsdoc_stamp_make(cd, &st, err, sizeof err) != 0 &&
                      strstr(err, "SOURCE_DATE_EPOCH='yesterday'"), "bad epoch: %s", err);
         /* The commit of the checkout the test program runs from. */
-        char head[64] = "";
-        FILE *git = popen("git rev-parse HEAD 2>/dev/null", "r");
-        if (git && !fgets(head, sizeof head, git))
-            head[0] = '\0';
-        if (git)
-            pclose(git);
+        struct run_out git;
+        run_sh("git rev-parse HEAD", &git);
+        const char *head = git.exit_code == 0 ? git.text : "";
         unsetenv("SOURCE_DATE_EPOCH");
         CHECK(t, dsdoc_stamp_make(cd, &st, err, sizeof err) == 0, "%s", err);
         if (strlen(head) >= 12)

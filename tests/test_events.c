@@ -10,6 +10,7 @@
 #include "analysis/transient.h"
 #include "io/case.h"
 #include "harness.h"
+#include "load.h"
 
 static void paper_model(struct valve_model *vm, struct solver_params *sp)
 {
@@ -113,8 +114,7 @@ static void test_ringing_valve(struct tally *t, double restitution)
         bad += tc->col[TR_Y][i] < 0.0 || tc->col[TR_Y][i] > cd->params.valve.y_max;
     CHECK(t, bad == 0, "%d rows outside the stroke", bad);
     transient_free(&tr);
-    case_free(cd);
-    free(cd);
+    unload(cd);
 }
 
 int main(void)
