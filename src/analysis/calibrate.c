@@ -364,6 +364,13 @@ int cal_write_record(const struct calibration *cal, double objective, int evals,
     struct cal_measures m[CAL_MAX_RUNS];
     int met[CAL_MAX_TARGETS];
     cal_evaluate(cal, values, m);
+    /* The fit only charges a failed run a penalty, so a fit whose runs never
+     * succeed still ends; such values are no calibration, and no record. */
+    for (int i = 0; i < cal->n_runs; i++)
+        if (!m[i].ok)
+            return err_set(err, errlen, "%s: run %s (the base case %s with %s) fails with the "
+                           "calibrated values: %s", cal->path, cal->runs[i].name,
+                           cal->base_path, cal->runs[i].overrides, m[i].why);
     if (prv_interrupted())
         return err_set(err, errlen, "interrupted");
     double f = cal_objective(cal, m, met);

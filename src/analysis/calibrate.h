@@ -97,7 +97,9 @@ int cal_minimise(struct calibration *cal, FILE *log, double *objective,
                  char *err, size_t errlen);
 
 /* Writes the record to fp: objective, parameters, each target against the
- * model. Returns 0, or -1 with err (interrupted). */
+ * model with the values as params[].best. Returns 0, or -1 with err before
+ * anything is written when a run fails with those values (the first, and
+ * why), or interrupted. */
 int cal_write_record(const struct calibration *cal, double objective, int evals, FILE *fp,
                      char *err, size_t errlen);
 
