@@ -243,9 +243,16 @@ void cli_print_usage(FILE *out)
         fprintf(out, "  %-4d %s\n", exit_codes[i].code, exit_codes[i].meaning);
 }
 
-void cli_print_help(const struct cli_command *c, FILE *out)
+/* "Usage: prv NAME SYNOPSIS": the first line of a command's help, and the line
+ * after the message of a usage error. */
+static void print_synopsis(const struct cli_command *c, FILE *out)
 {
     fprintf(out, "Usage: prv %s%s%s\n", c->name, c->synopsis[0] ? " " : "", c->synopsis);
+}
+
+void cli_print_help(const struct cli_command *c, FILE *out)
+{
+    print_synopsis(c, out);
     fprintf(out, "%c%s.\n\n%s", toupper((unsigned char)c->summary[0]), c->summary + 1, c->help);
 }
 
@@ -272,8 +279,7 @@ int cli_usage_error(const char *name, const char *fmt, ...)
     va_end(ap);
     fputc('\n', stderr);
     if (c)
-        fprintf(stderr, "Usage: prv %s%s%s\n", c->name, c->synopsis[0] ? " " : "",
-                c->synopsis);
+        print_synopsis(c, stderr);
     fprintf(stderr, "Try 'prv %s --help' for more information.\n", name);
     return PRV_EXIT_USAGE;
 }
