@@ -283,6 +283,31 @@ static void test_exit_codes(struct tally *t, const char *dir)
           "why a run fails: %.600s", out.text);
 }
 
+/* run, study and datasheet take 64 --set options, and refuse a 65th with a
+ * usage error (cli_add_set). The words are only read: the 64 stop at the
+ * case's load, which is no matter here. */
+static void test_set_limit(struct tally *t)
+{
+    static const char *const commands[] = {"run", "study", "datasheet"};
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        for (int n = 64; n <= 65; n++) {
+            char args[2048], want[64];
+            int len = snprintf(args, sizeof args, "%s cases/transient-100bar.ini", commands[i]);
+            for (int k = 0; k < n; k++)
+                len += snprintf(args + len, sizeof args - len, " --set h=0.05mm");
+            struct run_out out;
+            run_prv(args, &out);
+            snprintf(want, sizeof want, "prv %s: more than 64 --set options\n", commands[i]);
+            if (n == 64)
+                CHECK(t, !strstr(out.text, "--set options"), "%s takes 64 --set: %.300s",
+                      commands[i], out.text);
+            else
+                CHECK(t, out.exit_code == 1 && strncmp(out.text, want, strlen(want)) == 0,
+                      "%s refuses a 65th --set: exit %d: %.300s", commands[i], out.exit_code,
+                      out.text);
+        }
+}
+
 /* README's table of exit codes says what `prv --help` says. */
 static void test_readme_table(struct tally *t)
 {
@@ -317,6 +342,7 @@ int main(void)
     test_version(&t);
     test_write_errors(&t);
     test_exit_codes(&t, dir);
+    test_set_limit(&t);
     test_readme_table(&t);
     remove_scratch(dir, "/tmp/prv-test-cli-");
     return tally_report(&t, "cli");

@@ -20,11 +20,9 @@
 #include "util/error.h"
 #include "util/outset.h"
 
-#define MAX_SETS 64
-
 struct sheet_args {
     const char *file, *dir, *fig_dir;
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
 };
 
@@ -38,11 +36,8 @@ static int parse_args(int argc, char **argv, struct sheet_args *sa)
         } else if (!strcmp(argv[i], "--figures") && has_value) {
             sa->fig_dir = argv[++i];
         } else if (!strcmp(argv[i], "--set") && has_value) {
-            if (sa->n_sets == MAX_SETS) {
-                cli_usage_error("datasheet", "more than %d --set options", MAX_SETS);
+            if (cli_add_set("datasheet", sa->sets, &sa->n_sets, argv[++i]) != 0)
                 return -1;
-            }
-            sa->sets[sa->n_sets++] = argv[++i];
         } else if (argv[i][0] == '-' || sa->file) {
             cli_usage_error("datasheet", "unexpected argument '%s'", argv[i]);
             return -1;

@@ -15,14 +15,12 @@
 #include "util/error.h"
 #include "util/outset.h"
 
-#define MAX_SETS 64
-
 struct run_args {
     const char *case_path;
     const char *out_dir;
     const char *figures_dir;    /* NULL: no figures */
     struct casefig_out figures; /* set: the figure folder's, while the run goes */
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
     const char *name;           /* --name: the outputs' name; NULL: the case file's */
 };
@@ -50,12 +48,9 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
                 return -1;
             }
         } else if (!strcmp(a, "--set") && i + 1 < argc) {
-            if (ra->n_sets == MAX_SETS) {
-                cli_usage_error("run", "more than %d --set options", MAX_SETS);
+            if (cli_add_set("run", ra->sets, &ra->n_sets, argv[++i]) != 0)
                 return -1;
-            }
-            ra->sets[ra->n_sets++] = argv[++i];
-        } else if (!strncmp(a, "--set=", 6) && ra->n_sets < MAX_SETS) {
+        } else if (!strncmp(a, "--set=", 6) && ra->n_sets < CLI_MAX_SETS) {
             ra->sets[ra->n_sets++] = a + 6;
         } else if (a[0] == '-' || ra->case_path) {
             cli_usage_error("run", "unexpected argument '%s'", a);

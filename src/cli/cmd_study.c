@@ -23,13 +23,11 @@
 #include "util/error.h"
 #include "util/outset.h"
 
-#define MAX_SETS 64
-
 struct study_args {
     const char *path, *out_dir, *figures_dir;
     int threads;                 /* 0: one per core */
     struct casefig_out figures;  /* its set while the study runs */
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
 };
 
@@ -67,9 +65,8 @@ static int parse_study_args(int argc, char **argv, struct study_args *sa)
                        -1;
             sa->figures.dpi = dpi;
         } else if (!strcmp(a, "--set") && has_value) {
-            if (sa->n_sets == MAX_SETS)
-                return cli_usage_error("study", "more than %d --set options", MAX_SETS), -1;
-            sa->sets[sa->n_sets++] = argv[++i];
+            if (cli_add_set("study", sa->sets, &sa->n_sets, argv[++i]) != 0)
+                return -1;
         } else if (a[0] == '-' || sa->path) {
             return cli_usage_error("study", "unexpected argument '%s'", a), -1;
         } else {

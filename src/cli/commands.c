@@ -269,6 +269,14 @@ int cli_exit_status(enum transient_status st)
     return PRV_EXIT_USAGE;
 }
 
+int cli_add_set(const char *name, const char *sets[], int *n, const char *word)
+{
+    if (*n == CLI_MAX_SETS)
+        return cli_usage_error(name, "more than %d --set options", CLI_MAX_SETS), -1;
+    sets[(*n)++] = word;
+    return 0;
+}
+
 int cli_usage_error(const char *name, const char *fmt, ...)
 {
     const struct cli_command *c = cli_find(name);

@@ -44,6 +44,13 @@ void cli_print_help(const struct cli_command *c, FILE *out);
  * Returns PRV_EXIT_USAGE. */
 int cli_usage_error(const char *name, const char *fmt, ...) PRV_PRINTF(2, 3);
 
+/* The --set words a command takes (run, study, datasheet), at most. */
+#define CLI_MAX_SETS 64
+
+/* Adds the --set word to sets[], which holds *n. Returns 0, or -1 after
+ * command NAME's usage error when sets[] holds CLI_MAX_SETS already. */
+int cli_add_set(const char *name, const char *sets[], int *n, const char *word);
+
 /* The exit code of a computation's status: bad input 1, solver failure 2. */
 int cli_exit_status(enum transient_status st);
 
