@@ -123,22 +123,11 @@ static int write_datasheet(const struct case_def *cd, struct outset *sheet, stru
 static int make_datasheet(const struct case_def *cd, const char *dir, const char *fig_dir,
                           char *err, size_t errlen)
 {
-    struct outset sets[2];
-    size_t n = fig_dir ? 2 : 1;
-    if (outset_open(&sets[0], dir, err, errlen) != 0)
+    struct cli_outsets out;
+    if (cli_outsets_open(&out, dir, fig_dir, err, errlen) != 0)
         return PRV_EXIT_IO;
-    if (fig_dir && outset_open(&sets[1], fig_dir, err, errlen) != 0) {
-        outset_abort(&sets[0]);
-        return PRV_EXIT_IO;
-    }
-    int rc = write_datasheet(cd, &sets[0], fig_dir ? &sets[1] : NULL, err, errlen);
-    struct outset *both[2] = {&sets[0], &sets[1]};
-    if (rc == 0 && outset_commit_all(both, n, err, errlen) != 0)
-        rc = PRV_EXIT_IO;
-    else if (rc != 0)
-        for (size_t i = 0; i < n; i++)
-            outset_abort(&sets[i]);
-    return rc;
+    int rc = write_datasheet(cd, &out.data, out.fig, err, errlen);
+    return cli_outsets_finish(&out, rc, err, errlen);
 }
 
 int cmd_datasheet(int argc, char **argv)

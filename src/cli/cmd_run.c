@@ -219,30 +219,19 @@ static int run_sweep(const struct run_args *ra, struct outset *data, const struc
  * or none. */
 static int run_case(struct run_args *ra, const struct case_def *cd, char *err, size_t errlen)
 {
-    struct outset data, figures;
-    if (outset_open(&data, ra->out_dir, err, errlen) != 0)
+    struct cli_outsets out;
+    if (cli_outsets_open(&out, ra->out_dir, ra->figures_dir, err, errlen) != 0)
         return PRV_EXIT_IO;
-    if (ra->figures_dir && outset_open(&figures, ra->figures_dir, err, errlen) != 0) {
-        outset_abort(&data);
-        return PRV_EXIT_IO;
-    }
-    ra->figures.set = ra->figures_dir ? &figures : NULL;
+    ra->figures.set = out.fig;
     int rc;
     if (cd->run == RUN_STATIC)
-        rc = run_static(ra, &data, cd, err, errlen);
+        rc = run_static(ra, &out.data, cd, err, errlen);
     else if (cd->sweep.def)
-        rc = run_sweep(ra, &data, cd, err, errlen);
+        rc = run_sweep(ra, &out.data, cd, err, errlen);
     else
-        rc = run_transient(ra, &data, cd, err, errlen);
-    struct outset *sets[2] = {&data, &figures};
-    size_t n_sets = ra->figures.set ? 2 : 1;
-    if (rc == 0 && outset_commit_all(sets, n_sets, err, errlen) != 0)
-        rc = PRV_EXIT_IO;
-    else if (rc != 0)
-        for (size_t i = 0; i < n_sets; i++)
-            outset_abort(sets[i]);
+        rc = run_transient(ra, &out.data, cd, err, errlen);
     ra->figures.set = NULL;
-    return rc;
+    return cli_outsets_finish(&out, rc, err, errlen);
 }
 
 int cmd_run(int argc, char **argv)

@@ -203,14 +203,10 @@ static double seconds_now(void)
 static int write_outputs(struct study_args *sa, const struct study_file *sf,
                          const struct study_result *res, char *err, size_t errlen)
 {
-    struct outset data, figures;
-    if (outset_open(&data, sa->out_dir, err, errlen) != 0)
+    struct cli_outsets out;
+    if (cli_outsets_open(&out, sa->out_dir, sa->figures_dir, err, errlen) != 0)
         return PRV_EXIT_IO;
-    if (sa->figures_dir && outset_open(&figures, sa->figures_dir, err, errlen) != 0) {
-        outset_abort(&data);
-        return PRV_EXIT_IO;
-    }
-    sa->figures.set = sa->figures_dir ? &figures : NULL;
+    sa->figures.set = out.fig;
     struct trace_files keys = {0};
     varied_keys(&keys, sf);
     keys.varied.per_row = 1; /* the summary's: each row has its own */
@@ -219,18 +215,11 @@ static int write_outputs(struct study_args *sa, const struct study_file *sf,
     if (rc != 0)
         json_decref(prov);
     else
-        rc = study_table_write(&data, &sf->def, res, prov, err, errlen);
+        rc = study_table_write(&out.data, &sf->def, res, prov, err, errlen);
     if (rc == 0 && sa->figures.set)
         rc = studyfig_write(&sa->figures, &sf->def, res, sf->figures, sf->n_figures, err, errlen);
-    struct outset *sets[2] = {&data, &figures};
-    size_t n_sets = sa->figures.set ? 2 : 1;
-    if (rc == 0)
-        rc = outset_commit_all(sets, n_sets, err, errlen);
-    else
-        for (size_t i = 0; i < n_sets; i++)
-            outset_abort(sets[i]);
     sa->figures.set = NULL;
-    return rc == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
+    return cli_outsets_finish(&out, rc, err, errlen) == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
 }
 
 static int run_study(struct study_args *sa, const struct cluster *cl, const struct study_file *sf,

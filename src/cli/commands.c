@@ -269,6 +269,32 @@ int cli_exit_status(enum transient_status st)
     return PRV_EXIT_USAGE;
 }
 
+int cli_outsets_open(struct cli_outsets *o, const char *dir, const char *fig_dir, char *err,
+                     size_t errlen)
+{
+    o->fig = NULL;
+    if (outset_open(&o->data, dir, err, errlen) != 0)
+        return PRV_EXIT_IO;
+    if (fig_dir && outset_open(&o->figures, fig_dir, err, errlen) != 0) {
+        outset_abort(&o->data);
+        return PRV_EXIT_IO;
+    }
+    o->fig = fig_dir ? &o->figures : NULL;
+    return PRV_EXIT_OK;
+}
+
+int cli_outsets_finish(struct cli_outsets *o, int rc, char *err, size_t errlen)
+{
+    struct outset *sets[2] = {&o->data, o->fig};
+    size_t n = o->fig ? 2 : 1;
+    o->fig = NULL;
+    if (rc == 0)
+        return outset_commit_all(sets, n, err, errlen) == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
+    for (size_t i = 0; i < n; i++)
+        outset_abort(sets[i]);
+    return rc;
+}
+
 int cli_add_set(const char *name, const char *sets[], int *n, const char *word)
 {
     if (*n == CLI_MAX_SETS)

@@ -15,6 +15,7 @@
 #include "analysis/transient.h"
 #include "util/error.h"
 #include "util/exitcode.h"
+#include "util/outset.h"
 #include "util/version.h"
 
 struct cli_command {
@@ -43,6 +44,25 @@ void cli_print_help(const struct cli_command *c, FILE *out);
 /* "prv NAME: MESSAGE", the synopsis and where the help is, on stderr.
  * Returns PRV_EXIT_USAGE. */
 int cli_usage_error(const char *name, const char *fmt, ...) PRV_PRINTF(2, 3);
+
+/* A command's outputs (run, study, datasheet): the set of its results
+ * folder and, when it was given a figure folder, that folder's. Both are
+ * opened before the work, so that nothing runs when one cannot be, and
+ * committed together after it: every file appears, or none. */
+struct cli_outsets {
+    struct outset data;
+    struct outset figures;
+    struct outset *fig;   /* &figures, or NULL without a figure folder */
+};
+
+/* Opens DIR's set, then FIG_DIR's when FIG_DIR is not NULL. Returns 0, or
+ * PRV_EXIT_IO with err and neither set open. */
+int cli_outsets_open(struct cli_outsets *o, const char *dir, const char *fig_dir, char *err,
+                     size_t errlen);
+
+/* Ends the sets: commits them together when rc is 0, else aborts each.
+ * Returns rc, or PRV_EXIT_IO with err when the commit failed. */
+int cli_outsets_finish(struct cli_outsets *o, int rc, char *err, size_t errlen);
 
 /* The --set words a command takes (run, study, datasheet), at most. */
 #define CLI_MAX_SETS 64
