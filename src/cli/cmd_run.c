@@ -11,6 +11,7 @@
 #include "io/case.h"
 #include "io/provenance.h"
 #include "io/results.h"
+#include "io/study_table.h"
 #include "render/case_figures.h"
 #include "util/error.h"
 #include "util/outset.h"
@@ -180,8 +181,7 @@ static int finish_sweep(struct outset *data, const struct case_def *cd, struct s
 {
     const struct param_def *d = cd->sweep.def;
     char header[128];
-    snprintf(header, sizeof header, "%s%s%s%s", d->name, d->unit ? " [" : "",
-             d->unit ? d->unit : "", d->unit ? "]" : "");
+    study_key_heading(d, header, sizeof header);
     if (results_save_sweep_table(data, cd->name, header, sr->values, sw, err, errlen) != 0)
         return -1;
     for (size_t i = 0; i < sw->n; i++) {
