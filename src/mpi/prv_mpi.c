@@ -53,8 +53,7 @@ static int mpi_gather(const void *mine, size_t n_mine, void *all, size_t n_total
             return err_set(err, errlen, "out of memory gathering the runs");
         }
         for (int r = 0, at = 0; r < size; r++) {
-            size_t share = n_total / (size_t)size + ((size_t)r < n_total % (size_t)size);
-            counts[r] = (int)(share * record);
+            counts[r] = (int)(cluster_rank_share(n_total, (size_t)r, (size_t)size) * record);
             displs[r] = at;
             at += counts[r];
         }

@@ -76,8 +76,7 @@ void cluster_close(struct cluster *c)
 
 size_t cluster_share(const struct cluster *c, size_t n)
 {
-    size_t size = (size_t)c->size, rank = (size_t)c->rank;
-    return n / size + (rank < n % size ? 1 : 0);
+    return cluster_rank_share(n, (size_t)c->rank, (size_t)c->size);
 }
 
 int cluster_gather(const struct cluster *c, const void *mine, void *all, size_t n,

@@ -44,6 +44,14 @@ void cluster_close(struct cluster *c);
 /* How many of n items rank r runs. */
 size_t cluster_share(const struct cluster *c, size_t n);
 
+/* The share of rank `rank` of `size` ranks, as cluster_share() counts it.
+ * Inline: the plugin (src/mpi/prv_mpi.c), which counts every rank's share
+ * for its gather, is built with util/error.c alone. */
+static inline size_t cluster_rank_share(size_t n, size_t rank, size_t size)
+{
+    return n / size + (rank < n % size ? 1 : 0);
+}
+
 /* mine holds this rank's cluster_share() records, in order; on rank 0, all
  * gets every one of the n records in item order. One process: a copy. */
 int cluster_gather(const struct cluster *c, const void *mine, void *all, size_t n,
