@@ -370,11 +370,6 @@ bench: $(BUILD)/tests/bench_transient $(BIN)/prv $(BIN)/prv-mpi.so
 	@echo
 	@bash tests/bench_study.sh $(BIN)/prv
 
-$(BUILD)/tests/bench_%: $(BUILD)/obj/tests/bench_%.o $(BUILD)/libprv.a
-	@mkdir -p $(@D)
-	$(call say,LD,$@)
-	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS_ALL)
-
 # ---- Fuzzing ------------------------------------------------------------------
 # A libFuzzer program per reader of outside input (fuzz/fuzz_*.c, fuzz/fuzz.h:
 # case, valve and flow table files, --set, units, calibration and study
