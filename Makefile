@@ -246,52 +246,46 @@ $(BUILD)/hash/report: $(BUILD)/hash/report.checked ;
 
 # Each case depends on its file, its valve file and the files that one
 # extends (base = ...), and its flow table file; mk/ini-deps.sh finds them.
+# ini_deps: the rules of the stamps of KIND ($(1)) for the files $(2).
+ini_deps = for f in $(2); do \
+  bash mk/ini-deps.sh $(BUILD)/stamps/$(1)/$$(basename $$f .ini) $$f || exit 1; done;
 $(BUILD)/cases.mk: $(ALL_INI) mk/ini-deps.sh
 	@mkdir -p $(@D)
-	@{ for c in $(CASES); do \
-	     bash mk/ini-deps.sh $(BUILD)/stamps/case/$$(basename $$c .ini) $$c || exit 1; \
-	   done; \
-	   for c in $(STUDIES); do \
-	     bash mk/ini-deps.sh $(BUILD)/stamps/study/$$(basename $$c .ini) $$c || exit 1; \
-	   done; \
-	   for v in $(SHEET_VALVES); do \
-	     bash mk/ini-deps.sh $(BUILD)/stamps/datasheet/$$(basename $$v .ini) $$v || exit 1; \
-	   done; } > $@.tmp && mv $@.tmp $@
+	@{ $(call ini_deps,case,$(CASES)) $(call ini_deps,study,$(STUDIES)) \
+	   $(call ini_deps,datasheet,$(SHEET_VALVES)) } > $@.tmp && mv $@.tmp $@
 ifneq ($(filter figures report check figures-check browser-check accept-figures,$(MAKECMDGOALS)),)
 include $(BUILD)/cases.mk
 endif
 
-# One progress line per case, with its time. Results go to build/out, figures
-# to build/figures: the report and the figure check share them.
-$(BUILD)/stamps/case/%: $(BUILD)/hash/results | $(BIN)/prv
+# A stamp's recipe: the command $(1), then one progress line, the label $(2)
+# (the shell expands it), the stamp's name and the command's time. A
+# command that fails stops make with its exit code.
+define timed_stamp
 	@mkdir -p $(@D)
 	@start=$$(date +%s.%N); \
-	$(BIN)/prv run cases/$*.ini -o $(BUILD)/out --figures $(BUILD)/figures || exit $$?; \
-	i=$$(printf '%s\n' $(CASE_NAMES) | grep -nx '$*' | cut -d: -f1); \
-	awk -v s=$$start -v e=$$(date +%s.%N) -v i=$$i -v n=$(N_CASES) -v c='$*' \
-	  'BEGIN { printf "[%d/%d] %s %.2f s\n", i, n, c, e - s }'
+	$(1) || exit $$?; \
+	awk -v s=$$start -v e=$$(date +%s.%N) -v l="$(2)" -v c='$*' \
+	  'BEGIN { printf "%s %s %.2f s\n", l, c, e - s }'
 	@touch $@
+endef
+
+# One progress line per case, with its time: [I/N] NAME T s. Results go to
+# build/out, figures to build/figures: the report and the figure check share them.
+case_index = $$(printf '%s\n' $(CASE_NAMES) | grep -nx '$*' | cut -d: -f1)
+$(BUILD)/stamps/case/%: $(BUILD)/hash/results | $(BIN)/prv
+	$(call timed_stamp,$(BIN)/prv run cases/$*.ini -o $(BUILD)/out \
+	  --figures $(BUILD)/figures,[$(case_index)/$(N_CASES)])
 
 # Datasheets: the PDF beside the report (SHEET_DIR), the charts with the figures.
 # A study: its table, summary and figures, with the cases' results.
 $(BUILD)/stamps/study/%: $(BUILD)/hash/results | $(BIN)/prv $(BIN)/prv-mpi.so
-	@mkdir -p $(@D)
-	@start=$$(date +%s.%N); \
-	$(BIN)/prv study cases/studies/$*.ini -o $(BUILD)/out --figures $(BUILD)/figures \
-	  >/dev/null || exit $$?; \
-	awk -v s=$$start -v e=$$(date +%s.%N) -v c='$*' \
-	  'BEGIN { printf "[study] %s %.2f s\n", c, e - s }'
-	@touch $@
+	$(call timed_stamp,$(BIN)/prv study cases/studies/$*.ini -o $(BUILD)/out \
+	  --figures $(BUILD)/figures >/dev/null,[study])
 
 SHEET_DIR ?= report/build/datasheets
 $(BUILD)/stamps/datasheet/%: $(BUILD)/hash/results | $(BIN)/prv
-	@mkdir -p $(@D)
-	@start=$$(date +%s.%N); \
-	$(BIN)/prv datasheet $(filter %/$*.ini,$(SHEET_VALVES)) -o $(SHEET_DIR)/$* \
-	  --figures $(BUILD)/figures >/dev/null || exit $$?; \
-	awk -v s=$$start -v e=$$(date +%s.%N) -v c='$*' \
-	  'BEGIN { printf "[datasheet] %s %.2f s\n", c, e - s }'
-	@touch $@
+	$(call timed_stamp,$(BIN)/prv datasheet $(filter %/$*.ini,$(SHEET_VALVES)) \
+	  -o $(SHEET_DIR)/$* --figures $(BUILD)/figures >/dev/null,[datasheet])
 
 REPORT_EPOCH = $(or $(SOURCE_DATE_EPOCH),$(shell git log -1 --format=%ct 2>/dev/null),0)
 # The files the report includes (```prv include file: PATH).
