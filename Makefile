@@ -288,8 +288,11 @@ $(BUILD)/stamps/datasheet/%: $(BUILD)/hash/results | $(BIN)/prv
 	  -o $(SHEET_DIR)/$* --figures $(BUILD)/figures >/dev/null,[datasheet])
 
 REPORT_EPOCH = $(or $(SOURCE_DATE_EPOCH),$(shell git log -1 --format=%ct 2>/dev/null),0)
-# The files the report includes (```prv include file: PATH).
+# The files the report includes (```prv include file: PATH), read from
+# report/report.md only when a goal builds the report.
+ifneq ($(filter report browser-check report/build/report.html,$(MAKECMDGOALS)),)
 REPORT_INCLUDES := $(shell sed -n '/^```prv include/,/^```$$/s/^file: *//p' report/report.md)
+endif
 
 report: report/build/report.html
 
