@@ -20,11 +20,9 @@
 #include "util/error.h"
 #include "util/outset.h"
 
-#define MAX_SETS 64
-
 struct sheet_args {
     const char *file, *dir, *fig_dir;
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
 };
 
@@ -38,11 +36,8 @@ static int parse_args(int argc, char **argv, struct sheet_args *sa)
         } else if (!strcmp(argv[i], "--figures") && has_value) {
             sa->fig_dir = argv[++i];
         } else if (!strcmp(argv[i], "--set") && has_value) {
-            if (sa->n_sets == MAX_SETS) {
-                cli_usage_error("datasheet", "more than %d --set options", MAX_SETS);
+            if (cli_add_set("datasheet", sa->sets, &sa->n_sets, argv[++i]) != 0)
                 return -1;
-            }
-            sa->sets[sa->n_sets++] = argv[++i];
         } else if (argv[i][0] == '-' || sa->file) {
             cli_usage_error("datasheet", "unexpected argument '%s'", argv[i]);
             return -1;
@@ -128,22 +123,11 @@ static int write_datasheet(const struct case_def *cd, struct outset *sheet, stru
 static int make_datasheet(const struct case_def *cd, const char *dir, const char *fig_dir,
                           char *err, size_t errlen)
 {
-    struct outset sets[2];
-    size_t n = fig_dir ? 2 : 1;
-    if (outset_open(&sets[0], dir, err, errlen) != 0)
+    struct cli_outsets out;
+    if (cli_outsets_open(&out, dir, fig_dir, err, errlen) != 0)
         return PRV_EXIT_IO;
-    if (fig_dir && outset_open(&sets[1], fig_dir, err, errlen) != 0) {
-        outset_abort(&sets[0]);
-        return PRV_EXIT_IO;
-    }
-    int rc = write_datasheet(cd, &sets[0], fig_dir ? &sets[1] : NULL, err, errlen);
-    struct outset *both[2] = {&sets[0], &sets[1]};
-    if (rc == 0 && outset_commit_all(both, n, err, errlen) != 0)
-        rc = PRV_EXIT_IO;
-    else if (rc != 0)
-        for (size_t i = 0; i < n; i++)
-            outset_abort(&sets[i]);
-    return rc;
+    int rc = write_datasheet(cd, &out.data, out.fig, err, errlen);
+    return cli_outsets_finish(&out, rc, err, errlen);
 }
 
 int cmd_datasheet(int argc, char **argv)

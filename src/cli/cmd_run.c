@@ -11,18 +11,17 @@
 #include "io/case.h"
 #include "io/provenance.h"
 #include "io/results.h"
+#include "io/study_table.h"
 #include "render/case_figures.h"
 #include "util/error.h"
 #include "util/outset.h"
-
-#define MAX_SETS 64
 
 struct run_args {
     const char *case_path;
     const char *out_dir;
     const char *figures_dir;    /* NULL: no figures */
     struct casefig_out figures; /* set: the figure folder's, while the run goes */
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
     const char *name;           /* --name: the outputs' name; NULL: the case file's */
 };
@@ -50,12 +49,9 @@ static int parse_run_args(int argc, char **argv, struct run_args *ra)
                 return -1;
             }
         } else if (!strcmp(a, "--set") && i + 1 < argc) {
-            if (ra->n_sets == MAX_SETS) {
-                cli_usage_error("run", "more than %d --set options", MAX_SETS);
+            if (cli_add_set("run", ra->sets, &ra->n_sets, argv[++i]) != 0)
                 return -1;
-            }
-            ra->sets[ra->n_sets++] = argv[++i];
-        } else if (!strncmp(a, "--set=", 6) && ra->n_sets < MAX_SETS) {
+        } else if (!strncmp(a, "--set=", 6) && ra->n_sets < CLI_MAX_SETS) {
             ra->sets[ra->n_sets++] = a + 6;
         } else if (a[0] == '-' || ra->case_path) {
             cli_usage_error("run", "unexpected argument '%s'", a);
@@ -185,8 +181,7 @@ static int finish_sweep(struct outset *data, const struct case_def *cd, struct s
 {
     const struct param_def *d = cd->sweep.def;
     char header[128];
-    snprintf(header, sizeof header, "%s%s%s%s", d->name, d->unit ? " [" : "",
-             d->unit ? d->unit : "", d->unit ? "]" : "");
+    study_key_heading(d, header, sizeof header);
     if (results_save_sweep_table(data, cd->name, header, sr->values, sw, err, errlen) != 0)
         return -1;
     for (size_t i = 0; i < sw->n; i++) {
@@ -224,30 +219,19 @@ static int run_sweep(const struct run_args *ra, struct outset *data, const struc
  * or none. */
 static int run_case(struct run_args *ra, const struct case_def *cd, char *err, size_t errlen)
 {
-    struct outset data, figures;
-    if (outset_open(&data, ra->out_dir, err, errlen) != 0)
+    struct cli_outsets out;
+    if (cli_outsets_open(&out, ra->out_dir, ra->figures_dir, err, errlen) != 0)
         return PRV_EXIT_IO;
-    if (ra->figures_dir && outset_open(&figures, ra->figures_dir, err, errlen) != 0) {
-        outset_abort(&data);
-        return PRV_EXIT_IO;
-    }
-    ra->figures.set = ra->figures_dir ? &figures : NULL;
+    ra->figures.set = out.fig;
     int rc;
     if (cd->run == RUN_STATIC)
-        rc = run_static(ra, &data, cd, err, errlen);
+        rc = run_static(ra, &out.data, cd, err, errlen);
     else if (cd->sweep.def)
-        rc = run_sweep(ra, &data, cd, err, errlen);
+        rc = run_sweep(ra, &out.data, cd, err, errlen);
     else
-        rc = run_transient(ra, &data, cd, err, errlen);
-    struct outset *sets[2] = {&data, &figures};
-    size_t n_sets = ra->figures.set ? 2 : 1;
-    if (rc == 0 && outset_commit_all(sets, n_sets, err, errlen) != 0)
-        rc = PRV_EXIT_IO;
-    else if (rc != 0)
-        for (size_t i = 0; i < n_sets; i++)
-            outset_abort(sets[i]);
+        rc = run_transient(ra, &out.data, cd, err, errlen);
     ra->figures.set = NULL;
-    return rc;
+    return cli_outsets_finish(&out, rc, err, errlen);
 }
 
 int cmd_run(int argc, char **argv)

@@ -23,13 +23,11 @@
 #include "util/error.h"
 #include "util/outset.h"
 
-#define MAX_SETS 64
-
 struct study_args {
     const char *path, *out_dir, *figures_dir;
     int threads;                 /* 0: one per core */
     struct casefig_out figures;  /* its set while the study runs */
-    const char *sets[MAX_SETS];
+    const char *sets[CLI_MAX_SETS];
     int n_sets;
 };
 
@@ -67,9 +65,8 @@ static int parse_study_args(int argc, char **argv, struct study_args *sa)
                        -1;
             sa->figures.dpi = dpi;
         } else if (!strcmp(a, "--set") && has_value) {
-            if (sa->n_sets == MAX_SETS)
-                return cli_usage_error("study", "more than %d --set options", MAX_SETS), -1;
-            sa->sets[sa->n_sets++] = argv[++i];
+            if (cli_add_set("study", sa->sets, &sa->n_sets, argv[++i]) != 0)
+                return -1;
         } else if (a[0] == '-' || sa->path) {
             return cli_usage_error("study", "unexpected argument '%s'", a), -1;
         } else {
@@ -206,14 +203,10 @@ static double seconds_now(void)
 static int write_outputs(struct study_args *sa, const struct study_file *sf,
                          const struct study_result *res, char *err, size_t errlen)
 {
-    struct outset data, figures;
-    if (outset_open(&data, sa->out_dir, err, errlen) != 0)
+    struct cli_outsets out;
+    if (cli_outsets_open(&out, sa->out_dir, sa->figures_dir, err, errlen) != 0)
         return PRV_EXIT_IO;
-    if (sa->figures_dir && outset_open(&figures, sa->figures_dir, err, errlen) != 0) {
-        outset_abort(&data);
-        return PRV_EXIT_IO;
-    }
-    sa->figures.set = sa->figures_dir ? &figures : NULL;
+    sa->figures.set = out.fig;
     struct trace_files keys = {0};
     varied_keys(&keys, sf);
     keys.varied.per_row = 1; /* the summary's: each row has its own */
@@ -222,18 +215,11 @@ static int write_outputs(struct study_args *sa, const struct study_file *sf,
     if (rc != 0)
         json_decref(prov);
     else
-        rc = study_table_write(&data, &sf->def, res, prov, err, errlen);
+        rc = study_table_write(&out.data, &sf->def, res, prov, err, errlen);
     if (rc == 0 && sa->figures.set)
         rc = studyfig_write(&sa->figures, &sf->def, res, sf->figures, sf->n_figures, err, errlen);
-    struct outset *sets[2] = {&data, &figures};
-    size_t n_sets = sa->figures.set ? 2 : 1;
-    if (rc == 0)
-        rc = outset_commit_all(sets, n_sets, err, errlen);
-    else
-        for (size_t i = 0; i < n_sets; i++)
-            outset_abort(sets[i]);
     sa->figures.set = NULL;
-    return rc == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
+    return cli_outsets_finish(&out, rc, err, errlen) == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
 }
 
 static int run_study(struct study_args *sa, const struct cluster *cl, const struct study_file *sf,

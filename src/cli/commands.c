@@ -243,9 +243,16 @@ void cli_print_usage(FILE *out)
         fprintf(out, "  %-4d %s\n", exit_codes[i].code, exit_codes[i].meaning);
 }
 
-void cli_print_help(const struct cli_command *c, FILE *out)
+/* "Usage: prv NAME SYNOPSIS": the first line of a command's help, and the line
+ * after the message of a usage error. */
+static void print_synopsis(const struct cli_command *c, FILE *out)
 {
     fprintf(out, "Usage: prv %s%s%s\n", c->name, c->synopsis[0] ? " " : "", c->synopsis);
+}
+
+void cli_print_help(const struct cli_command *c, FILE *out)
+{
+    print_synopsis(c, out);
     fprintf(out, "%c%s.\n\n%s", toupper((unsigned char)c->summary[0]), c->summary + 1, c->help);
 }
 
@@ -262,6 +269,40 @@ int cli_exit_status(enum transient_status st)
     return PRV_EXIT_USAGE;
 }
 
+int cli_outsets_open(struct cli_outsets *o, const char *dir, const char *fig_dir, char *err,
+                     size_t errlen)
+{
+    o->fig = NULL;
+    if (outset_open(&o->data, dir, err, errlen) != 0)
+        return PRV_EXIT_IO;
+    if (fig_dir && outset_open(&o->figures, fig_dir, err, errlen) != 0) {
+        outset_abort(&o->data);
+        return PRV_EXIT_IO;
+    }
+    o->fig = fig_dir ? &o->figures : NULL;
+    return PRV_EXIT_OK;
+}
+
+int cli_outsets_finish(struct cli_outsets *o, int rc, char *err, size_t errlen)
+{
+    struct outset *sets[2] = {&o->data, o->fig};
+    size_t n = o->fig ? 2 : 1;
+    o->fig = NULL;
+    if (rc == 0)
+        return outset_commit_all(sets, n, err, errlen) == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
+    for (size_t i = 0; i < n; i++)
+        outset_abort(sets[i]);
+    return rc;
+}
+
+int cli_add_set(const char *name, const char *sets[], int *n, const char *word)
+{
+    if (*n == CLI_MAX_SETS)
+        return cli_usage_error(name, "more than %d --set options", CLI_MAX_SETS), -1;
+    sets[(*n)++] = word;
+    return 0;
+}
+
 int cli_usage_error(const char *name, const char *fmt, ...)
 {
     const struct cli_command *c = cli_find(name);
@@ -272,8 +313,7 @@ int cli_usage_error(const char *name, const char *fmt, ...)
     va_end(ap);
     fputc('\n', stderr);
     if (c)
-        fprintf(stderr, "Usage: prv %s%s%s\n", c->name, c->synopsis[0] ? " " : "",
-                c->synopsis);
+        print_synopsis(c, stderr);
     fprintf(stderr, "Try 'prv %s --help' for more information.\n", name);
     return PRV_EXIT_USAGE;
 }
