@@ -4,7 +4,8 @@
  * of each value (the paper's, a variant's file, --set, a case file), the
  * footer's date and commit, the defaults of a valve file without
  * [datasheet], settings out of range as clear errors (and exit 1 from the
- * command), a case file and --set on the command, and the PDF's page count. */
+ * command), a case file (one with a byte order mark too) and --set on the
+ * command, and the PDF's page count. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -546,6 +547,17 @@ static void test_command_options(struct tally *t, const char *dir, const struct 
     CHECK(t, cmd_datasheet(6, with_case) == 0, "a case file");
     snprintf(csv, sizeof csv, "%s/datasheet-tank5-pq.csv", figs);
     CHECK_NEAR(t, first_p1(csv), want, 1e-6, "the case's p_T = 5 bar [bar]");
+
+    /* A byte order mark before [case] (as some Windows editors save) leaves
+     * it a case file, not a valve file with a [case] section. */
+    snprintf(case_path, sizeof case_path, "%s/tank5-bom.ini", dir);
+    fp = fopen(case_path, "w");
+    CHECK(t, fp && fprintf(fp, "\xEF\xBB\xBF[case]\nvalve = opts.ini\n[valve]\n"
+                               "p_T = 5 bar\n") > 0 && fclose(fp) == 0, "writing %s", case_path);
+    char *with_bom[] = {"datasheet", case_path, "-o", out, "--figures", figs, NULL};
+    CHECK(t, cmd_datasheet(6, with_bom) == 0, "a case file that starts with a byte order mark");
+    snprintf(csv, sizeof csv, "%s/datasheet-tank5-bom-pq.csv", figs);
+    CHECK_NEAR(t, first_p1(csv), want, 1e-6, "the BOM case's p_T = 5 bar [bar]");
 
     char bad_out[1100], pdf[1200];
     snprintf(bad_out, sizeof bad_out, "%s/bad-out", dir);

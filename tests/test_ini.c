@@ -10,6 +10,7 @@
 
 #include "harness.h"
 #include "io/ini_doc.h"
+#include "io/textfile.h"
 
 struct fixture {
     char dir[64];
@@ -110,6 +111,19 @@ static void test_comments(struct tally *t, struct fixture *fx)
     CHECK(t, doc.n == 1 && !strcmp(doc.entries[0].section, "a") &&
                  !strcmp(doc.entries[0].value, "v"), "BOM and CR LF dropped");
     ini_doc_free(&doc);
+
+    /* The mark is dropped by the line reader every input file shares, and
+     * on the first line only: elsewhere it is text. */
+    const char marks[] = "\xEF\xBB\xBFone\n\xEF\xBB\xBFtwo\n";
+    write_bytes(fx->path, marks, sizeof marks - 1);
+    struct textfile tf;
+    char *line = NULL;
+    CHECK(t, textfile_open(&tf, fx->path, err, sizeof err) == 0, "%s", err);
+    CHECK(t, textfile_next(&tf, &line, err, sizeof err) == 1 && !strcmp(line, "one"),
+          "line 1 without its BOM: '%s'", line ? line : "");
+    CHECK(t, textfile_next(&tf, &line, err, sizeof err) == 1 && !strcmp(line, "\xEF\xBB\xBFtwo"),
+          "line 2 keeps the bytes: '%s'", line ? line : "");
+    textfile_close(&tf);
 }
 
 static void test_continuation(struct tally *t, struct fixture *fx)

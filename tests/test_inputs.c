@@ -173,6 +173,12 @@ static void test_table_file(struct tally *t, const struct fixture *fx)
               "the table's origin is the table_file key");
     }
     unload(cd);
+    /* A byte order mark before the header, as a spreadsheet may save it. */
+    write_in(fx, "bom.csv", "\xEF\xBB\xBFt [ms],Q1 [L/min]\n0,0\n20,9.24\n");
+    cd = load_text(fx, "bom.ini", "[input]\nprofile = table\ntable_file = bom.csv\n", NULL, 0,
+                   err, sizeof err);
+    CHECK(t, cd && cd->params.input.n_table == 2, "a CSV with a byte order mark: %s", err);
+    unload(cd);
     /* The trace CSV's own header, in s and m3/s. */
     write_in(fx, "si.csv", "t [s],Q1 [m3/s]\n0,0.0001\n0.01,0.0002\n");
     cd = load_text(fx, "si.ini", "[input]\nprofile = table\ntable_file = si.csv\n", NULL, 0, err,

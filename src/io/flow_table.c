@@ -151,8 +151,6 @@ int flow_table_read_csv(const char *path, struct flow_table *ft, char *err, size
     char *line;
     int rc;
     while ((rc = textfile_next(&tf, &line, err, errlen)) > 0) {
-        if (tf.line == 1 && !strncmp(line, "\xEF\xBB\xBF", 3)) /* a UTF-8 byte order mark */
-            line += 3;
         if (!*text_trim(line))
             continue;
         rc = t_factor > 0.0 ? read_row(path, tf.line, line, t_factor, q_factor, ft, err, errlen)

@@ -308,8 +308,6 @@ static char *feed(char *str, int num, void *stream)
         read_failed(r);
     if (rc <= 0)
         return NULL;
-    if (r->tf.line == 1 && !strncmp(line, "\xEF\xBB\xBF", 3)) /* a UTF-8 byte order mark */
-        line += 3;
     int indented = is_blank(line[0]);
     char *text = strip(line);
     if (!*text)

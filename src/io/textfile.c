@@ -72,7 +72,10 @@ int textfile_next(struct textfile *tf, char **line, char *err, size_t errlen)
     tf->buf[len] = '\0';
     if (check_text(tf, tf->buf, len, err, errlen) != 0)
         return -1;
-    *line = tf->buf;
+    /* A UTF-8 byte order mark (some editors on Windows start a file with
+     * one) is no part of the first line: every reader then sees its text. */
+    int bom = tf->line == 1 && !strncmp(tf->buf, "\xEF\xBB\xBF", 3);
+    *line = tf->buf + (bom ? 3 : 0);
     return 1;
 }
 

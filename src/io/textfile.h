@@ -4,7 +4,8 @@
  * tables) is opened here. Only a regular file is opened: a directory, a
  * device, a FIFO or a socket is an error naming the path and what it is, so
  * that `valve = valves` (a directory) cannot read as an empty file. Lines
- * are read whole with getline(), without their line end ("\n" or "\r\n").
+ * are read whole with getline(), without their line end ("\n" or "\r\n"),
+ * and the first without a UTF-8 byte order mark.
  * A line holding a NUL byte or a control character other than tab is an
  * error naming the file and the line: such a file is not text.
  *
