@@ -236,14 +236,14 @@ static int write_outputs(struct study_args *sa, const struct study_file *sf,
     return rc == 0 ? PRV_EXIT_OK : PRV_EXIT_IO;
 }
 
-static int run_study(struct study_args *sa, const struct cluster *cl, const struct study_file *sf,
+static int run_study(struct study_args *sa, const struct cluster *cl, struct study_file *sf,
                      char *err, size_t errlen)
 {
     struct trace_files tf = {0};
     struct study_hooks hooks = {.ctx = &tf, .prepare = trace_prepare, .finish = trace_finish};
-    struct study_result res;
-    if (study_plan(&sf->def, &res, err, errlen) != 0)
-        return PRV_EXIT_USAGE;
+    /* The design study_file_load built moves into the result, which frees it. */
+    struct study_result res = {.design = sf->design};
+    sf->design = (struct design){0};
     if (sf->def.traces && traces_alloc(&tf, sf, &res.design, sa->out_dir, res.design.n_runs) != 0) {
         traces_free(&tf);
         study_result_free(&res);

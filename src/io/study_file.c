@@ -467,10 +467,8 @@ int study_file_load(const char *path, const char *const *sets, int n_sets,
     default_figures(sf);
     /* A truncation without mass, too many runs: the design says so now, not
      * after the case has been loaded on every rank. */
-    struct design d;
-    if (design_build(&sf->def.spec, &d, err, errlen) != 0)
+    if (design_build(&sf->def.spec, &sf->design, err, errlen) != 0)
         return err_prefix(err, errlen, "%s: ", path);
-    design_free(&d);
     return 0;
 }
 
@@ -483,5 +481,6 @@ void study_file_free(struct study_file *sf)
     free(sf->keys);
     free(sf->outer);
     free(sf->conds);
+    design_free(&sf->design);
     memset(sf, 0, sizeof *sf);
 }

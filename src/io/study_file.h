@@ -43,6 +43,7 @@ struct study_file {
     char path[CASE_PATH_MAX];
     struct case_def case_def;       /* the case it varies */
     struct study_def def;           /* ready for study_run(); points into what follows */
+    struct design design;           /* def's runs, built once here, owned */
     struct design_key *keys, *outer;
     size_t n_keys, n_outer;
     double **levels;                /* the value lists of the keys, owned */
@@ -53,8 +54,8 @@ struct study_file {
 };
 
 /* Reads PATH and the case it names (with the --set overrides in sets, which
- * apply to that case). Returns 0, or -1 with a message. study_file_free()
- * must be called either way. */
+ * apply to that case), and builds the design. Returns 0, or -1 with a
+ * message. study_file_free() must be called either way. */
 int study_file_load(const char *path, const char *const *sets, int n_sets,
                     struct study_file *sf, char *err, size_t errlen);
 void study_file_free(struct study_file *sf);
