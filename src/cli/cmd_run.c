@@ -189,15 +189,18 @@ static int finish_sweep(struct outset *data, const struct case_def *cd, struct s
              d->unit ? d->unit : "", d->unit ? "]" : "");
     if (results_save_sweep_table(data, cd->name, header, sr->values, sw, err, errlen) != 0)
         return -1;
-    for (size_t i = 0; i < sw->n; i++) {
+    json_t *base = provenance_base(cd, err, errlen); /* the files, read once for every member */
+    int rc = base ? 0 : -1;
+    for (size_t i = 0; rc == 0 && i < sw->n; i++) {
         json_t *member = json_pack("{s:s, s:s}", "sweep", d->name, "value",
                                    cd->sweep.labels[i]);
-        json_t *prov = provenance_json(cd, &sr->params[i], member, NULL, err, errlen);
+        json_t *prov = provenance_run(base, cd, &sr->params[i], member, NULL, err, errlen);
         if (!prov || results_finish(&sr->files[i], sr->names[i], &sw->runs[i], prov, err,
                                     errlen) != 0)
-            return -1;
+            rc = -1;
     }
-    return 0;
+    json_decref(base);
+    return rc;
 }
 
 static int run_sweep(const struct run_args *ra, struct outset *data, const struct case_def *cd,

@@ -91,6 +91,7 @@ struct trace_files {
     struct provenance_varied varied; /* the study's keys, set by its file */
     const struct param_def *varied_keys[CASE_PARAMS_MAX];
     char varied_by[CASE_PATH_MAX + 8];
+    json_t *prov_base;            /* what every run's provenance shares; NULL: unreadable */
     char dir[4096];
     struct outset *sets;          /* one per run */
     struct results_files *files;
@@ -129,19 +130,28 @@ static json_t *run_values(const struct trace_files *tf, size_t k)
     return values;
 }
 
+/* The provenance every run of the study shares, with the study file among
+ * the files read: the files are read and checksummed once. */
+static json_t *study_provenance_base(const struct study_file *sf, char *err, size_t errlen)
+{
+    json_t *base = provenance_base(&sf->case_def, err, errlen);
+    if (base && provenance_add_file(base, sf->path, err, errlen) != 0) {
+        json_decref(base);
+        return NULL;
+    }
+    return base;
+}
+
 static json_t *run_provenance(const struct trace_files *tf, size_t k, char *err, size_t errlen)
 {
+    if (!tf->prov_base) /* a file could not be read: no run keeps its trace */
+        return NULL;
     struct case_params cp;
     char name[320];
     study_run_params(tf->sd, tf->design, k, &cp, name, sizeof name);
     json_t *run = json_pack("{s:s, s:I, s:o}", "study", tf->sf->path, "run", (json_int_t)(k + 1),
                             "values", run_values(tf, k));
-    json_t *prov = provenance_json(&tf->sf->case_def, &cp, run, &tf->varied, err, errlen);
-    if (prov && provenance_add_file(prov, tf->sf->path, err, errlen) != 0) {
-        json_decref(prov);
-        return NULL;
-    }
-    return prov;
+    return provenance_run(tf->prov_base, &tf->sf->case_def, &cp, run, &tf->varied, err, errlen);
 }
 
 static void trace_finish(size_t k, const struct transient *tr, const struct batch_outcome *out,
@@ -180,6 +190,7 @@ static int traces_alloc(struct trace_files *tf, const struct study_file *sf,
     tf->sd = sd;
     tf->design = design;
     varied_keys(tf, sf);
+    tf->prov_base = study_provenance_base(sf, NULL, 0);
     snprintf(tf->dir, sizeof tf->dir, "%s/%s.runs", out_dir, sd->name);
     tf->sets = calloc(n, sizeof *tf->sets);
     tf->files = calloc(n, sizeof *tf->files);
@@ -190,6 +201,7 @@ static int traces_alloc(struct trace_files *tf, const struct study_file *sf,
 static void traces_free(struct trace_files *tf)
 {
     free(tf->sets), free(tf->files), free(tf->sinks);
+    json_decref(tf->prov_base);
 }
 
 /* ---- The study ------------------------------------------------------------------ */
@@ -217,12 +229,12 @@ static int write_outputs(struct study_args *sa, const struct study_file *sf,
     struct trace_files keys = {0};
     varied_keys(&keys, sf);
     keys.varied.per_row = 1; /* the summary's: each row has its own */
-    json_t *prov = provenance_json(&sf->case_def, &sf->def.base, NULL, &keys.varied, err, errlen);
-    int rc = prov && provenance_add_file(prov, sf->path, err, errlen) == 0 ? 0 : -1;
-    if (rc != 0)
-        json_decref(prov);
-    else
-        rc = study_table_write(&data, &sf->def, res, prov, err, errlen);
+    json_t *base = study_provenance_base(sf, err, errlen);
+    json_t *prov = base ? provenance_run(base, &sf->case_def, &sf->def.base, NULL, &keys.varied,
+                                         err, errlen)
+                        : NULL;
+    json_decref(base);
+    int rc = prov ? study_table_write(&data, &sf->def, res, prov, err, errlen) : -1;
     if (rc == 0 && sa->figures.set)
         rc = studyfig_write(&sa->figures, &sf->def, res, sf->figures, sf->n_figures, err, errlen);
     struct outset *sets[2] = {&data, &figures};

@@ -176,24 +176,33 @@ static json_t *parameters_json(const struct case_def *cd, const struct case_para
     return obj;
 }
 
-json_t *provenance_json(const struct case_def *cd, const struct case_params *cp, json_t *run,
-                        const struct provenance_varied *varied, char *err, size_t errlen)
+json_t *provenance_base(const struct case_def *cd, char *err, size_t errlen)
 {
     json_t *prov = json_pack("{s:o, s:o, s:s, s:s, s:[], s:o}", "prv", prv_json(), "libraries",
                              libraries_json(), "case", cd->path, "valve", cd->valve_path,
                              "files", "overrides", overrides_json(cd));
-    if (!prov) {
-        json_decref(run);
+    if (!prov)
         return err_set(err, errlen, "out of memory"), NULL;
-    }
     const char *const *files;
     size_t n = case_files_read(cd, &files);
     for (size_t i = 0; i < n; i++)
         if (provenance_add_file(prov, files[i], err, errlen) != 0) {
-            json_decref(run);
             json_decref(prov);
             return NULL;
         }
+    return prov;
+}
+
+/* prov (stolen) with "run" (stolen, may be NULL) and "parameters" after
+ * what it holds. */
+static json_t *add_run(json_t *prov, const struct case_def *cd, const struct case_params *cp,
+                       json_t *run, const struct provenance_varied *varied, char *err,
+                       size_t errlen)
+{
+    if (!prov) {
+        json_decref(run);
+        return NULL;
+    }
     if (run)
         json_object_set_new(prov, "run", run);
     json_t *params = parameters_json(cd, cp, varied);
@@ -202,4 +211,20 @@ json_t *provenance_json(const struct case_def *cd, const struct case_params *cp,
         return err_set(err, errlen, "out of memory"), NULL;
     }
     return prov;
+}
+
+json_t *provenance_run(const json_t *base, const struct case_def *cd, const struct case_params *cp,
+                       json_t *run, const struct provenance_varied *varied, char *err,
+                       size_t errlen)
+{
+    json_t *prov = json_deep_copy(base);
+    if (!prov)
+        err_set(err, errlen, "out of memory");
+    return add_run(prov, cd, cp, run, varied, err, errlen);
+}
+
+json_t *provenance_json(const struct case_def *cd, const struct case_params *cp, json_t *run,
+                        const struct provenance_varied *varied, char *err, size_t errlen)
+{
+    return add_run(provenance_base(cd, err, errlen), cd, cp, run, varied, err, errlen);
 }

@@ -42,6 +42,16 @@ struct provenance_varied {
 json_t *provenance_json(const struct case_def *cd, const struct case_params *cp, json_t *run,
                         const struct provenance_varied *varied, char *err, size_t errlen);
 
+/* The same for many runs of cd (a sweep's members, a study's traces): what
+ * they share, "prv" to "overrides" with every file read and checksummed,
+ * once (provenance_base, a new object, or NULL with a message; more files
+ * may be added to it), then each run's from a copy of it (provenance_run,
+ * NULL only when out of memory), as provenance_json would give it. */
+json_t *provenance_base(const struct case_def *cd, char *err, size_t errlen);
+json_t *provenance_run(const json_t *base, const struct case_def *cd, const struct case_params *cp,
+                       json_t *run, const struct provenance_varied *varied, char *err,
+                       size_t errlen);
+
 /* Adds path with its checksum to "files". Returns 0, or -1 with a message. */
 int provenance_add_file(json_t *prov, const char *path, char *err, size_t errlen);
 
