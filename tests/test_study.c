@@ -2,7 +2,8 @@
  * file answered with FILE:LINE: [section] key and exit 1, nothing written; a
  * failing run kept in the table with its reason and exit 2; the table
  * byte-identical for -j 1, -j 2 and two MPI ranks; runs in their order; the
- * yield in the summary what the table says; traces when asked for. */
+ * yield in the summary what the table says; traces when asked for, and a
+ * trace that cannot be written named in its run's status. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -132,6 +133,31 @@ static void test_rule_per_run(struct tally *t)
     free(table);
 }
 
+/* A trace that cannot be written fails its run, whose status names the
+ * run's files: their name outlives the hook that opened them (under make
+ * asan a name read after that hook returned is a stack-use-after-return).
+ * A file limit of 200 KiB holds the table and summary, not a run's trace. */
+static void test_trace_write_error(struct tally *t)
+{
+    write_study("full", "design = grid\ntraces = yes\n[vary]\nh = 0.04 mm, 0.05 mm\n");
+    char cmd[2048], path[700];
+    snprintf(cmd, sizeof cmd, "trap '' XFSZ; ulimit -f 200; ASAN_OPTIONS=detect_stack_use_after_"
+             "return=1 %s study %s/full.ini -o %s/full-out -j 1", prv_bin(), dir, dir);
+    struct run_out out;
+    run_sh(cmd, &out);
+    CHECK(t, out.exit_code == 2, "traces too large to write: exit %d: %s", out.exit_code,
+          out.text);
+    snprintf(path, sizeof path, "%s/full-out/full.study.csv", dir);
+    char *table = slurp_file(path, NULL);
+    for (int k = 1; k <= 2; k++) {
+        char status[128];
+        snprintf(status, sizeof status, ",\"case full-%06d: full-%06d: File too large\"\n", k, k);
+        CHECK(t, table && strstr(table, status), "run %d's status names its files: %s", k,
+              table ? table : "(none)");
+    }
+    free(table);
+}
+
 /* Runs r = outer point major, design run minor; the last key fastest. */
 static void test_grid_order(struct tally *t)
 {
@@ -240,6 +266,7 @@ int main(void)
     test_failing_run(&t);
     test_rule_per_run(&t);
     test_grid_order(&t);
+    test_trace_write_error(&t);
     test_same_table(&t);
     remove_scratch(dir, "/tmp/prv-study-");
     return tally_report(&t, "study");

@@ -158,12 +158,12 @@ static void trace_finish(size_t k, const struct transient *tr, const struct batc
                          void *ctx)
 {
     struct trace_files *tf = ctx;
-    char name[320], err[512];
-    snprintf(name, sizeof name, "%s-%06zu", tf->sd->name, k + 1);
+    char err[512];
     if (!tf->sets[k].is_open)
         return;
+    struct results_files *rf = &tf->files[k]; /* named by trace_prepare */
     json_t *prov = out->status == TRANSIENT_OK ? run_provenance(tf, k, err, sizeof err) : NULL;
-    if (!prov || results_finish(&tf->files[k], name, tr, prov, err, sizeof err) != 0 ||
+    if (!prov || results_finish(rf, rf->name, tr, prov, err, sizeof err) != 0 ||
         outset_commit(&tf->sets[k], err, sizeof err) != 0)
         outset_abort(&tf->sets[k]);
 }

@@ -31,7 +31,7 @@ static int on_row(void *ctx, const double row[TR_NCOL], char *err, size_t errlen
     struct results_files *rf = ctx;
     write_row(rf->csv, row);
     if (ferror(rf->csv))
-        return err_set(err, errlen, "%s: %s", rf->csv_name, strerror(errno));
+        return err_set(err, errlen, "%s: %s", rf->name, strerror(errno));
     return 0;
 }
 
@@ -48,7 +48,7 @@ static int on_event(void *ctx, const struct sim_event *ev, char *err, size_t err
         fprintf(fp, ",%.9g", ev->row[c] * trace_column_scale((enum trace_col)c));
     fputc('\n', fp);
     if (ferror(fp))
-        return err_set(err, errlen, "%s: events: %s", rf->csv_name, strerror(errno));
+        return err_set(err, errlen, "%s: events: %s", rf->name, strerror(errno));
     return 0;
 }
 
@@ -71,7 +71,8 @@ int results_open(struct results_files *rf, struct outset *os, const char *name, 
                  size_t errlen)
 {
     memset(rf, 0, sizeof *rf);
-    rf->csv_name = name;
+    if (snprintf(rf->name, sizeof rf->name, "%s", name) >= (int)sizeof rf->name)
+        return err_set(err, errlen, "%.200s...: name too long", name);
     if (!(rf->csv = set_file(os, name, ".csv", err, errlen)) ||
         !(rf->events = set_file(os, name, ".events.csv", err, errlen)) ||
         !(rf->json = set_file(os, name, ".metrics.json", err, errlen)))

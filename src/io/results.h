@@ -26,16 +26,19 @@
 #include "analysis/study.h"
 #include "util/outset.h"
 
+#define RESULTS_NAME_MAX 320
+
 /* The files of one transient while it runs, in an output set (util/outset.h):
  * the set's commit closes them and reports any write error. */
 struct results_files {
     FILE *csv, *events, *json;
-    const char *csv_name;  /* for messages */
+    char name[RESULTS_NAME_MAX]; /* NAME, copied: a study names a run in a local */
 };
 
 /* Adds NAME.csv, NAME.events.csv and NAME.metrics.json to the set and writes
- * the CSV headers. Returns 0, or -1 with a message. Not thread-safe: open
- * every member of a sweep before it runs. */
+ * the CSV headers. Returns 0, or -1 with a message (also for a NAME of
+ * RESULTS_NAME_MAX bytes or more). Not thread-safe: open every member of a
+ * sweep before it runs. */
 int results_open(struct results_files *rf, struct outset *os, const char *name, char *err,
                  size_t errlen);
 /* A sink that streams the run's rows and events into the files; a write
