@@ -534,7 +534,6 @@ enum file_kind { FILE_VALVE, FILE_CASE, FROM_COMMAND_LINE };
 
 /* State of one file being applied: which keys it set, and where. */
 struct apply_state {
-    const char *file;
     enum file_kind kind;
     int seen_line[CASE_PARAMS_MAX];       /* -1: set on the command line */
     unsigned char listed[CASE_PARAMS_MAX]; /* in this file's [valve] calibrated */
@@ -553,11 +552,11 @@ static int check_new_key(struct loader *ld, struct apply_state *as, struct sourc
     int seen = as->seen_line[param_index(d)];
     if (seen < 0)
         return fail_src(ld, s, 0, "given twice on the command line");
+    /* A key twice in one file is refused by ini_doc_read already; table and
+     * table_file are two keys that set one parameter. */
     if (seen > 0 && d->kind == UK_TABLE)
         return fail_src(ld, s, 0, "the table is given on line %d already: give table or "
                         "table_file, not both", seen);
-    if (seen > 0)
-        return fail_src(ld, s, 0, "duplicate key (first set on line %d)", seen);
     if (strcmp(d->section, "setting") == 0 && as->setting_key) {
         char where[32] = "on the command line";
         if (as->setting_line > 0)
@@ -696,7 +695,6 @@ static int apply_doc(struct loader *ld, const struct ini_doc *doc, const char *f
     struct apply_state *as = calloc(1, sizeof *as);
     if (!as)
         return out_of_memory(ld);
-    as->file = file;
     as->kind = kind;
     const struct ini_entry *cal = ini_doc_find(doc, "valve", "calibrated");
     struct source cal_src = cal ? source_of(cal, file) : (struct source){0};
@@ -979,7 +977,6 @@ static int apply_sets(struct loader *ld, const char *const *sets, int n_sets)
     struct apply_state *as = calloc(1, sizeof *as);
     if (!as)
         return out_of_memory(ld);
-    as->file = "--set";
     as->kind = FROM_COMMAND_LINE;
     int rc = 0;
     for (int i = 0; i < n_sets && rc == 0; i++)
