@@ -67,6 +67,8 @@ static const struct bad_study bad[] = {
      {":7: [spec] nope", "not a measure"}},
     {"twice", "design = grid\n[vary]\nh = 0.04 mm, 0.05 mm\n[grid]\nh = 0.05 mm\n",
      {":7: [grid] h", "already"}},
+    {"a setting the case does not use", "design = grid\n[vary]\np_crack = 90 bar, 95 bar\n",
+     {":5: [vary] p_crack", "is not how the case sets the pilot"}},
 };
 
 static void test_bad_studies(struct tally *t)

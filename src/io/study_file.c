@@ -195,11 +195,9 @@ static const char *ignored_by_case(const struct param_def *d, const struct case_
     int spool = !strcmp(d->section, "spool") || !strcmp(d->name, "Vdc");
     if (spool && cp->valve.variant != VARIANT_TWO_STAGE)
         return "belongs to the damping spool, which this valve has not";
-    if (!strcmp(d->section, "setting")) {
-        static const char *const keys[] = {"x0", "p_crack", "p_set"};
-        if (strcmp(d->name, keys[cp->valve.setting]) != 0)
-            return "is not how the case sets the pilot: vary the setting key the case uses";
-    }
+    if (!strcmp(d->section, "setting") &&
+        strcmp(d->name, param_setting_name(cp->valve.setting)) != 0)
+        return "is not how the case sets the pilot: vary the setting key the case uses";
     return NULL;
 }
 
