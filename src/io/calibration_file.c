@@ -10,6 +10,7 @@
 #include "io/case.h"
 #include "io/ini_doc.h"
 #include "util/error.h"
+#include "util/path.h"
 
 /* What a loaded calibration keeps for its runs: run i's case, whose tables
  * (a flow table) runs[i].params point into. */
@@ -203,14 +204,11 @@ static int check_complete(const struct calibration *cal, char *err, size_t errle
     return 0;
 }
 
-/* The directory of PATH joined with a relative NAME. */
+/* NAME beside the file PATH (util/path.h); "" when too long, which the
+ * callers say in their own words. */
 static void beside(const char *path, const char *name, char *out, size_t outlen)
 {
-    const char *slash = strrchr(path, '/');
-    int n = slash ? (int)(slash - path + 1) : 0;
-    if (name[0] == '/')
-        n = 0;
-    if (snprintf(out, outlen, "%.*s%s", n, path, name) >= (int)outlen)
+    if (path_beside(path, name, out, outlen) != 0)
         out[0] = '\0';
 }
 

@@ -17,6 +17,7 @@
 #include "io/flow_table.h"
 #include "io/ini_doc.h"
 #include "util/error.h"
+#include "util/path.h"
 #include "util/text.h"
 
 /* ---- What a loaded case owns ----------------------------------------------- */
@@ -63,18 +64,13 @@ static const char *keep_file(struct case_def *cd, const char *path)
     return copy;
 }
 
-/* NAME beside the file FROM (a relative NAME is relative to FROM's folder),
- * malloc'd. */
+/* NAME beside the file FROM (util/path.h), malloc'd: of any length. */
 static char *beside(const char *from, const char *name)
 {
-    const char *slash = strrchr(from, '/');
-    size_t dir = (slash && name[0] != '/') ? (size_t)(slash - from + 1) : 0;
-    size_t n = strlen(name);
-    char *path = malloc(dir + n + 1);
-    if (path) {
-        memcpy(path, from, dir);
-        memcpy(path + dir, name, n + 1);
-    }
+    size_t len = strlen(from) + strlen(name) + 1;
+    char *path = malloc(len);
+    if (path)
+        path_beside(from, name, path, len);
     return path;
 }
 
@@ -985,19 +981,6 @@ static int apply_sets(struct loader *ld, const char *const *sets, int n_sets)
     return rc;
 }
 
-static void set_name(struct case_def *cd, const char *path)
-{
-    const char *base = strrchr(path, '/');
-    base = base ? base + 1 : path;
-    size_t n = strlen(base);
-    if (n > 4 && strcmp(base + n - 4, ".ini") == 0)
-        n -= 4;
-    if (n >= sizeof cd->name) /* longer than a file name can be */
-        n = sizeof cd->name - 1;
-    memcpy(cd->name, base, n);
-    cd->name[n] = '\0';
-}
-
 /* A fresh case at the defaults, named after PATH. */
 static int case_begin(struct loader *ld, const char *path)
 {
@@ -1008,7 +991,7 @@ static int case_begin(struct loader *ld, const char *path)
         return err_set(ld->err, ld->errlen, "%.200s...: the path is longer than %zu bytes",
                        path, sizeof cd->path - 1);
     memcpy(cd->path, path, strlen(path) + 1);
-    set_name(cd, path);
+    path_stem(path, cd->name, sizeof cd->name);
     cd->store = calloc(1, sizeof *cd->store);
     return cd->store ? 0 : out_of_memory(ld);
 }

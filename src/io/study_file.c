@@ -11,6 +11,7 @@
 #include "io/ini_doc.h"
 #include "model/units.h"
 #include "util/error.h"
+#include "util/path.h"
 
 #define MAX_WORDS 16
 #define DEFAULT_SEED 1
@@ -331,23 +332,12 @@ static int read_figures(struct reader *r, const struct ini_entry *e)
     return 0;
 }
 
-static void study_name(const char *path, char *out, size_t outlen)
-{
-    const char *base = strrchr(path, '/');
-    snprintf(out, outlen, "%s", base ? base + 1 : path);
-    size_t n = strlen(out);
-    if (n > 4 && !strcmp(out + n - 4, ".ini"))
-        out[n - 4] = '\0';
-}
-
 /* The case named by `case`, relative to the study file. */
 static int load_case(struct reader *r, const struct ini_entry *e, const char *const *sets,
                      int n_sets)
 {
     char path[CASE_PATH_MAX + 1100];
-    const char *slash = strrchr(r->sf->path, '/');
-    int dir = e->value[0] != '/' && slash ? (int)(slash - r->sf->path + 1) : 0;
-    snprintf(path, sizeof path, "%.*s%s", dir, r->sf->path, e->value);
+    path_beside(r->sf->path, e->value, path, sizeof path);
     char msg[2048];
     if (case_load(path, sets, n_sets, &r->sf->case_def, msg, sizeof msg) != 0)
         return fail(r, e, "%s", msg);
@@ -457,7 +447,7 @@ int study_file_load(const char *path, const char *const *sets, int n_sets,
     ini_doc_free(&doc);
     if (rc != 0)
         return -1;
-    study_name(path, sf->def.name, sizeof sf->def.name);
+    path_stem(path, sf->def.name, sizeof sf->def.name);
     sf->def.spec.keys = sf->keys;
     sf->def.spec.n_keys = sf->n_keys;
     sf->def.spec.outer = sf->outer;
