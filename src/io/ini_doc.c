@@ -142,8 +142,7 @@ static int fail(struct reader *r, int line, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    if (r->err && r->errlen)
-        vsnprintf(r->err, r->errlen, fmt, ap);
+    err_vset(r->err, r->errlen, fmt, ap);
     va_end(ap);
     r->failed = 1;
     r->error_line = line;

@@ -7,14 +7,21 @@
 
 #include "util/error.h"
 
-/* Pressures, openings and flows to 9 digits; the time to 15, so that every
- * grid time k·dt_out reads back to 1e-12 s up to t_end = 1000 s. */
-static void write_row(FILE *fp, const double row[TR_NCOL])
+/* ",VALUE" for every column after the time, in the CSV's units (pressures,
+ * openings and flows to 9 digits), and the line end. */
+static void write_cells(FILE *fp, const double row[TR_NCOL])
 {
-    fprintf(fp, "%.15g", row[TR_T]);
     for (int c = 1; c < TR_NCOL; c++)
         fprintf(fp, ",%.9g", row[c] * trace_column_scale((enum trace_col)c));
     fputc('\n', fp);
+}
+
+/* The time to 15 digits, so that every grid time k·dt_out reads back to
+ * 1e-12 s up to t_end = 1000 s. */
+static void write_row(FILE *fp, const double row[TR_NCOL])
+{
+    fprintf(fp, "%.15g", row[TR_T]);
+    write_cells(fp, row);
 }
 
 static void write_header(FILE *fp, int from)
@@ -44,9 +51,7 @@ static int on_event(void *ctx, const struct sim_event *ev, char *err, size_t err
             ev->poppet >= 0 ? poppets[ev->poppet] : "");
     if (isfinite(ev->v_before))
         fprintf(fp, "%.9g", ev->v_before);
-    for (int c = 1; c < TR_NCOL; c++)
-        fprintf(fp, ",%.9g", ev->row[c] * trace_column_scale((enum trace_col)c));
-    fputc('\n', fp);
+    write_cells(fp, ev->row);
     if (ferror(fp))
         return err_set(err, errlen, "%s: events: %s", rf->name, strerror(errno));
     return 0;

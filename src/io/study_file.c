@@ -12,6 +12,7 @@
 #include "model/units.h"
 #include "util/error.h"
 #include "util/path.h"
+#include "util/text.h"
 
 #define MAX_WORDS 16
 #define DEFAULT_SEED 1
@@ -81,11 +82,9 @@ static int list_value(const char *text, const struct param_def *d, double *si, c
     while (isspace((unsigned char)*text))
         text++;
     if (d->kind == UK_CHOICE) {
-        char word[256];
-        snprintf(word, sizeof word, "%s", text);
-        size_t n = strlen(word);
-        while (n && isspace((unsigned char)word[n - 1]))
-            word[--n] = '\0';
+        char copy[256];
+        snprintf(copy, sizeof copy, "%s", text);
+        const char *word = text_trim(copy);
         int index = param_choice_index(d, word);
         if (index < 0)
             return err_set(msg, msglen, "'%s' is not one of %s", word, d->choices);
@@ -258,10 +257,9 @@ static int read_cond(struct reader *r, const struct ini_entry *e, struct summary
     char op_char = n ? key[n - 1] : '\0';
     if (op_char != '<' && op_char != '>')
         return fail(r, e, "%s", "expected 'MEASURE <= VALUE' or 'MEASURE >= VALUE'");
-    key[--n] = '\0';
-    while (n && isspace((unsigned char)key[n - 1]))
-        key[--n] = '\0';
-    const struct measure_def *m = measure_find(key);
+    key[n - 1] = '\0';
+    const char *name = text_trim(key);
+    const struct measure_def *m = measure_find(name);
     if (!m)
         return fail(r, e, "%s", "not a measure: the keys are those of NAME.metrics.json");
     double value;
@@ -280,7 +278,7 @@ static int read_cond(struct reader *r, const struct ini_entry *e, struct summary
         value = measure_to_display(m, si);
     }
     enum summary_op op = op_char == '<' ? SUMMARY_LE : SUMMARY_GE;
-    if (summary_cond_set(c, key, op, value, msg, sizeof msg) != 0)
+    if (summary_cond_set(c, name, op, value, msg, sizeof msg) != 0)
         return fail(r, e, "%s", msg);
     return 0;
 }

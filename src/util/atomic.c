@@ -96,7 +96,6 @@ int atomic_mkdirs_first(const char *dir, char *first_made, size_t len)
         return -1;
     }
     strcpy(path, dir);
-    size_t n = strlen(path);
     for (char *p = path + 1; ; p++) {
         if (*p != '/' && *p != '\0')
             continue;
@@ -109,7 +108,7 @@ int atomic_mkdirs_first(const char *dir, char *first_made, size_t len)
             return -1;
         }
         *p = c;
-        if ((size_t)(p - path) >= n)
+        if (c == '\0')
             break;
     }
     struct stat st;
