@@ -17,6 +17,7 @@
 #include "io/flow_table.h"
 #include "io/ini_doc.h"
 #include "util/error.h"
+#include "util/path.h"
 #include "util/text.h"
 
 /* ---- What a loaded case owns ----------------------------------------------- */
@@ -63,18 +64,13 @@ static const char *keep_file(struct case_def *cd, const char *path)
     return copy;
 }
 
-/* NAME beside the file FROM (a relative NAME is relative to FROM's folder),
- * malloc'd. */
+/* NAME beside the file FROM (util/path.h), malloc'd: of any length. */
 static char *beside(const char *from, const char *name)
 {
-    const char *slash = strrchr(from, '/');
-    size_t dir = (slash && name[0] != '/') ? (size_t)(slash - from + 1) : 0;
-    size_t n = strlen(name);
-    char *path = malloc(dir + n + 1);
-    if (path) {
-        memcpy(path, from, dir);
-        memcpy(path + dir, name, n + 1);
-    }
+    size_t len = strlen(from) + strlen(name) + 1;
+    char *path = malloc(len);
+    if (path)
+        path_beside(from, name, path, len);
     return path;
 }
 
@@ -534,7 +530,6 @@ enum file_kind { FILE_VALVE, FILE_CASE, FROM_COMMAND_LINE };
 
 /* State of one file being applied: which keys it set, and where. */
 struct apply_state {
-    const char *file;
     enum file_kind kind;
     int seen_line[CASE_PARAMS_MAX];       /* -1: set on the command line */
     unsigned char listed[CASE_PARAMS_MAX]; /* in this file's [valve] calibrated */
@@ -553,11 +548,11 @@ static int check_new_key(struct loader *ld, struct apply_state *as, struct sourc
     int seen = as->seen_line[param_index(d)];
     if (seen < 0)
         return fail_src(ld, s, 0, "given twice on the command line");
+    /* A key twice in one file is refused by ini_doc_read already; table and
+     * table_file are two keys that set one parameter. */
     if (seen > 0 && d->kind == UK_TABLE)
         return fail_src(ld, s, 0, "the table is given on line %d already: give table or "
                         "table_file, not both", seen);
-    if (seen > 0)
-        return fail_src(ld, s, 0, "duplicate key (first set on line %d)", seen);
     if (strcmp(d->section, "setting") == 0 && as->setting_key) {
         char where[32] = "on the command line";
         if (as->setting_line > 0)
@@ -696,7 +691,6 @@ static int apply_doc(struct loader *ld, const struct ini_doc *doc, const char *f
     struct apply_state *as = calloc(1, sizeof *as);
     if (!as)
         return out_of_memory(ld);
-    as->file = file;
     as->kind = kind;
     const struct ini_entry *cal = ini_doc_find(doc, "valve", "calibrated");
     struct source cal_src = cal ? source_of(cal, file) : (struct source){0};
@@ -979,26 +973,12 @@ static int apply_sets(struct loader *ld, const char *const *sets, int n_sets)
     struct apply_state *as = calloc(1, sizeof *as);
     if (!as)
         return out_of_memory(ld);
-    as->file = "--set";
     as->kind = FROM_COMMAND_LINE;
     int rc = 0;
     for (int i = 0; i < n_sets && rc == 0; i++)
         rc = apply_set(ld, as, sets[i]);
     free(as);
     return rc;
-}
-
-static void set_name(struct case_def *cd, const char *path)
-{
-    const char *base = strrchr(path, '/');
-    base = base ? base + 1 : path;
-    size_t n = strlen(base);
-    if (n > 4 && strcmp(base + n - 4, ".ini") == 0)
-        n -= 4;
-    if (n >= sizeof cd->name) /* longer than a file name can be */
-        n = sizeof cd->name - 1;
-    memcpy(cd->name, base, n);
-    cd->name[n] = '\0';
 }
 
 /* A fresh case at the defaults, named after PATH. */
@@ -1011,7 +991,7 @@ static int case_begin(struct loader *ld, const char *path)
         return err_set(ld->err, ld->errlen, "%.200s...: the path is longer than %zu bytes",
                        path, sizeof cd->path - 1);
     memcpy(cd->path, path, strlen(path) + 1);
-    set_name(cd, path);
+    path_stem(path, cd->name, sizeof cd->name);
     cd->store = calloc(1, sizeof *cd->store);
     return cd->store ? 0 : out_of_memory(ld);
 }

@@ -142,8 +142,7 @@ static int fail(struct reader *r, int line, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    if (r->err && r->errlen)
-        vsnprintf(r->err, r->errlen, fmt, ap);
+    err_vset(r->err, r->errlen, fmt, ap);
     va_end(ap);
     r->failed = 1;
     r->error_line = line;
@@ -308,8 +307,6 @@ static char *feed(char *str, int num, void *stream)
         read_failed(r);
     if (rc <= 0)
         return NULL;
-    if (r->tf.line == 1 && !strncmp(line, "\xEF\xBB\xBF", 3)) /* a UTF-8 byte order mark */
-        line += 3;
     int indented = is_blank(line[0]);
     char *text = strip(line);
     if (!*text)

@@ -7,14 +7,21 @@
 
 #include "util/error.h"
 
-/* Pressures, openings and flows to 9 digits; the time to 15, so that every
- * grid time k·dt_out reads back to 1e-12 s up to t_end = 1000 s. */
-static void write_row(FILE *fp, const double row[TR_NCOL])
+/* ",VALUE" for every column after the time, in the CSV's units (pressures,
+ * openings and flows to 9 digits), and the line end. */
+static void write_cells(FILE *fp, const double row[TR_NCOL])
 {
-    fprintf(fp, "%.15g", row[TR_T]);
     for (int c = 1; c < TR_NCOL; c++)
         fprintf(fp, ",%.9g", row[c] * trace_column_scale((enum trace_col)c));
     fputc('\n', fp);
+}
+
+/* The time to 15 digits, so that every grid time k·dt_out reads back to
+ * 1e-12 s up to t_end = 1000 s. */
+static void write_row(FILE *fp, const double row[TR_NCOL])
+{
+    fprintf(fp, "%.15g", row[TR_T]);
+    write_cells(fp, row);
 }
 
 static void write_header(FILE *fp, int from)
@@ -31,7 +38,7 @@ static int on_row(void *ctx, const double row[TR_NCOL], char *err, size_t errlen
     struct results_files *rf = ctx;
     write_row(rf->csv, row);
     if (ferror(rf->csv))
-        return err_set(err, errlen, "%s: %s", rf->csv_name, strerror(errno));
+        return err_set(err, errlen, "%s: %s", rf->name, strerror(errno));
     return 0;
 }
 
@@ -44,11 +51,9 @@ static int on_event(void *ctx, const struct sim_event *ev, char *err, size_t err
             ev->poppet >= 0 ? poppets[ev->poppet] : "");
     if (isfinite(ev->v_before))
         fprintf(fp, "%.9g", ev->v_before);
-    for (int c = 1; c < TR_NCOL; c++)
-        fprintf(fp, ",%.9g", ev->row[c] * trace_column_scale((enum trace_col)c));
-    fputc('\n', fp);
+    write_cells(fp, ev->row);
     if (ferror(fp))
-        return err_set(err, errlen, "%s: events: %s", rf->csv_name, strerror(errno));
+        return err_set(err, errlen, "%s: events: %s", rf->name, strerror(errno));
     return 0;
 }
 
@@ -71,7 +76,8 @@ int results_open(struct results_files *rf, struct outset *os, const char *name, 
                  size_t errlen)
 {
     memset(rf, 0, sizeof *rf);
-    rf->csv_name = name;
+    if (snprintf(rf->name, sizeof rf->name, "%s", name) >= (int)sizeof rf->name)
+        return err_set(err, errlen, "%.200s...: name too long", name);
     if (!(rf->csv = set_file(os, name, ".csv", err, errlen)) ||
         !(rf->events = set_file(os, name, ".events.csv", err, errlen)) ||
         !(rf->json = set_file(os, name, ".metrics.json", err, errlen)))

@@ -11,6 +11,8 @@
 #include "io/ini_doc.h"
 #include "model/units.h"
 #include "util/error.h"
+#include "util/path.h"
+#include "util/text.h"
 
 #define MAX_WORDS 16
 #define DEFAULT_SEED 1
@@ -80,11 +82,9 @@ static int list_value(const char *text, const struct param_def *d, double *si, c
     while (isspace((unsigned char)*text))
         text++;
     if (d->kind == UK_CHOICE) {
-        char word[256];
-        snprintf(word, sizeof word, "%s", text);
-        size_t n = strlen(word);
-        while (n && isspace((unsigned char)word[n - 1]))
-            word[--n] = '\0';
+        char copy[256];
+        snprintf(copy, sizeof copy, "%s", text);
+        const char *word = text_trim(copy);
         int index = param_choice_index(d, word);
         if (index < 0)
             return err_set(msg, msglen, "'%s' is not one of %s", word, d->choices);
@@ -195,11 +195,9 @@ static const char *ignored_by_case(const struct param_def *d, const struct case_
     int spool = !strcmp(d->section, "spool") || !strcmp(d->name, "Vdc");
     if (spool && cp->valve.variant != VARIANT_TWO_STAGE)
         return "belongs to the damping spool, which this valve has not";
-    if (!strcmp(d->section, "setting")) {
-        static const char *const keys[] = {"x0", "p_crack", "p_set"};
-        if (strcmp(d->name, keys[cp->valve.setting]) != 0)
-            return "is not how the case sets the pilot: vary the setting key the case uses";
-    }
+    if (!strcmp(d->section, "setting") &&
+        strcmp(d->name, param_setting_name(cp->valve.setting)) != 0)
+        return "is not how the case sets the pilot: vary the setting key the case uses";
     return NULL;
 }
 
@@ -259,10 +257,9 @@ static int read_cond(struct reader *r, const struct ini_entry *e, struct summary
     char op_char = n ? key[n - 1] : '\0';
     if (op_char != '<' && op_char != '>')
         return fail(r, e, "%s", "expected 'MEASURE <= VALUE' or 'MEASURE >= VALUE'");
-    key[--n] = '\0';
-    while (n && isspace((unsigned char)key[n - 1]))
-        key[--n] = '\0';
-    const struct measure_def *m = measure_find(key);
+    key[n - 1] = '\0';
+    const char *name = text_trim(key);
+    const struct measure_def *m = measure_find(name);
     if (!m)
         return fail(r, e, "%s", "not a measure: the keys are those of NAME.metrics.json");
     double value;
@@ -281,7 +278,7 @@ static int read_cond(struct reader *r, const struct ini_entry *e, struct summary
         value = measure_to_display(m, si);
     }
     enum summary_op op = op_char == '<' ? SUMMARY_LE : SUMMARY_GE;
-    if (summary_cond_set(c, key, op, value, msg, sizeof msg) != 0)
+    if (summary_cond_set(c, name, op, value, msg, sizeof msg) != 0)
         return fail(r, e, "%s", msg);
     return 0;
 }
@@ -333,23 +330,12 @@ static int read_figures(struct reader *r, const struct ini_entry *e)
     return 0;
 }
 
-static void study_name(const char *path, char *out, size_t outlen)
-{
-    const char *base = strrchr(path, '/');
-    snprintf(out, outlen, "%s", base ? base + 1 : path);
-    size_t n = strlen(out);
-    if (n > 4 && !strcmp(out + n - 4, ".ini"))
-        out[n - 4] = '\0';
-}
-
 /* The case named by `case`, relative to the study file. */
 static int load_case(struct reader *r, const struct ini_entry *e, const char *const *sets,
                      int n_sets)
 {
     char path[CASE_PATH_MAX + 1100];
-    const char *slash = strrchr(r->sf->path, '/');
-    int dir = e->value[0] != '/' && slash ? (int)(slash - r->sf->path + 1) : 0;
-    snprintf(path, sizeof path, "%.*s%s", dir, r->sf->path, e->value);
+    path_beside(r->sf->path, e->value, path, sizeof path);
     char msg[2048];
     if (case_load(path, sets, n_sets, &r->sf->case_def, msg, sizeof msg) != 0)
         return fail(r, e, "%s", msg);
@@ -459,7 +445,7 @@ int study_file_load(const char *path, const char *const *sets, int n_sets,
     ini_doc_free(&doc);
     if (rc != 0)
         return -1;
-    study_name(path, sf->def.name, sizeof sf->def.name);
+    path_stem(path, sf->def.name, sizeof sf->def.name);
     sf->def.spec.keys = sf->keys;
     sf->def.spec.n_keys = sf->n_keys;
     sf->def.spec.outer = sf->outer;
@@ -467,10 +453,8 @@ int study_file_load(const char *path, const char *const *sets, int n_sets,
     default_figures(sf);
     /* A truncation without mass, too many runs: the design says so now, not
      * after the case has been loaded on every rank. */
-    struct design d;
-    if (design_build(&sf->def.spec, &d, err, errlen) != 0)
+    if (design_build(&sf->def.spec, &sf->design, err, errlen) != 0)
         return err_prefix(err, errlen, "%s: ", path);
-    design_free(&d);
     return 0;
 }
 
@@ -483,5 +467,6 @@ void study_file_free(struct study_file *sf)
     free(sf->keys);
     free(sf->outer);
     free(sf->conds);
+    design_free(&sf->design);
     memset(sf, 0, sizeof *sf);
 }
