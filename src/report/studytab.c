@@ -8,16 +8,19 @@
 
 #include "util/error.h"
 
-/* The next field of a CSV line at *p: quoted ("" for a quote) or not. */
+/* The next field of a CSV line at *p: quoted ("" for a quote) or not. A
+ * field ends with its line, as count_fields counts them (io/study_table.c
+ * writes a line break inside a field as a blank), so it is allocated for
+ * the rest of the line, not of the file. */
 static char *next_field(const char **p)
 {
     const char *s = *p;
-    size_t cap = strlen(s) + 1, n = 0;
+    size_t cap = strcspn(s, "\n") + 1, n = 0;
     char *out = malloc(cap);
     if (!out)
         return NULL;
     if (*s == '"') {
-        for (s++; *s && !(*s == '"' && s[1] != '"'); s++) {
+        for (s++; *s && *s != '\n' && !(*s == '"' && s[1] != '"'); s++) {
             if (*s == '"')
                 s++;
             out[n++] = *s;
