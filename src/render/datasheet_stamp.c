@@ -3,61 +3,15 @@
 #include "render/datasheet_stamp.h"
 
 #include <ctype.h>
-#include <errno.h>
-#include <fcntl.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "util/epoch.h"
 #include "util/error.h"
-
-extern char **environ;
-
-#define LATEST_EPOCH 253402300799LL /* 9999-12-31T23:59:59Z */
-
-/* Runs git with args (NULL-terminated, without "git") in dir. The first
- * line of its output goes to out ("" when none); returns the number of
- * lines, or -1 when git could not run or failed. */
-static int git_lines(const char *dir, const char *const *args, char *out, size_t outlen)
-{
-    const char *argv[16] = {"git", "-C", dir};
-    int argc = 3;
-    for (int i = 0; args[i] && argc < 15; i++)
-        argv[argc++] = args[i];
-    argv[argc] = NULL;
-    out[0] = '\0';
-    int fds[2];
-    if (pipe(fds) != 0)
-        return -1;
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_adddup2(&fa, fds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&fa, fds[0]);
-    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-    pid_t pid;
-    int rc = posix_spawnp(&pid, "git", &fa, NULL, (char *const *)argv, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    close(fds[1]);
-    FILE *fp = fdopen(fds[0], "r");
-    if (!fp)
-        close(fds[0]);
-    int n = 0;
-    char line[512];
-    while (fp && fgets(line, sizeof line, fp))
-        if (n++ == 0)
-            snprintf(out, outlen, "%.*s", (int)strcspn(line, "\r\n"), line);
-    if (fp)
-        fclose(fp);
-    int status = 0;
-    if (rc != 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-        WEXITSTATUS(status) != 0)
-        return -1;
-    return n;
-}
+#include "util/git.h"
 
 /* The directory part of path ("." when it has none) and its last part. */
 static void split_path(const char *path, char *dir, size_t dirlen, const char **base)
@@ -133,19 +87,6 @@ static long long data_date(const struct case_def *cd, int *all_committed)
     return newest;
 }
 
-static int epoch_from_env(const char *env, long long *secs, char *err, size_t errlen)
-{
-    int digits = env[0] != '\0';
-    for (const char *p = env; *p; p++)
-        digits &= isdigit((unsigned char)*p) != 0;
-    errno = 0;
-    *secs = digits ? strtoll(env, NULL, 10) : -1;
-    if (!digits || errno != 0 || *secs > LATEST_EPOCH)
-        return err_set(err, errlen, "SOURCE_DATE_EPOCH='%s' is not a number of seconds",
-                       env);
-    return 0;
-}
-
 /* The checkout that holds the running program, and its HEAD. */
 static void program_commit(char *out, size_t outlen)
 {
@@ -172,7 +113,7 @@ int dsdoc_stamp_make(const struct case_def *cd, struct dsdoc_stamp *st, char *er
     const char *env = getenv("SOURCE_DATE_EPOCH");
     long long secs;
     if (env && env[0]) { /* set and empty counts as unset, as for prv report */
-        if (epoch_from_env(env, &secs, err, errlen) != 0)
+        if (epoch_parse(env, &secs, err, errlen) != 0)
             return -1;
         st->basis = "SOURCE_DATE_EPOCH";
     } else {

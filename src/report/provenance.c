@@ -1,9 +1,7 @@
 /* provenance.c — commit, library versions, checksums of every input. */
 #include "report/provenance.h"
 
-#include <ctype.h>
 #include <dirent.h>
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,85 +9,41 @@
 #include <time.h>
 
 #include "util/digest.h"
+#include "util/epoch.h"
+#include "util/error.h"
+#include "util/git.h"
 #include "util/version.h"
 
 #define MAX_INI 512
 
-/* Runs CMD; the first line of its output in out (may be empty). Returns the
- * number of output lines, or -1 when the command failed. */
-static int run_command(const char *cmd, char *out, size_t outlen)
-{
-    out[0] = '\0';
-    FILE *fp = popen(cmd, "r");
-    if (!fp)
-        return -1;
-    char line[512];
-    int n = 0;
-    while (fgets(line, sizeof line, fp)) {
-        if (n++ == 0) {
-            size_t k = strcspn(line, "\r\n");
-            if (k >= outlen)
-                k = outlen - 1;
-            memcpy(out, line, k);
-            out[k] = '\0';
-        }
-    }
-    int status = pclose(fp);
-    return status == 0 ? n : -1;
-}
-
-/* DIR in single quotes for the shell. */
-static void shell_quote(const char *dir, char *out, size_t outlen)
-{
-    size_t o = 0;
-    if (outlen < 3)
-        return;
-    out[o++] = '\'';
-    for (const char *p = dir; *p && o + 6 < outlen; p++) {
-        if (*p == '\'') {
-            memcpy(out + o, "'\\''", 4);
-            o += 4;
-        } else {
-            out[o++] = *p;
-        }
-    }
-    out[o++] = '\'';
-    out[o] = '\0';
-}
-
 void report_git_query(const char *dir, struct report_git *g)
 {
-    char quoted[2048], cmd[2200], first[256];
+    static const char *const head_args[] = {"rev-parse", "HEAD", NULL};
+    static const char *const status_args[] = {"status", "--porcelain", NULL};
+    char first[256];
     memset(g, 0, sizeof *g);
-    shell_quote(dir, quoted, sizeof quoted);
-    snprintf(cmd, sizeof cmd, "git -C %s rev-parse HEAD 2>/dev/null", quoted);
-    if (run_command(cmd, g->commit, sizeof g->commit) != 1 || strlen(g->commit) < 7)
+    if (git_lines(dir, head_args, g->commit, sizeof g->commit) != 1 || strlen(g->commit) < 7)
         return;
-    snprintf(cmd, sizeof cmd, "git -C %s status --porcelain 2>/dev/null", quoted);
-    int n = run_command(cmd, first, sizeof first);
+    int n = git_lines(dir, status_args, first, sizeof first);
     if (n < 0)
         return;
     g->changed = n;
     g->available = 1;
 }
 
-int report_epoch_date(const char *epoch, char *out, size_t outlen)
+int report_epoch_date(const char *epoch, char *out, size_t outlen, char *err, size_t errlen)
 {
     if (!epoch || !*epoch) {
         snprintf(out, outlen, "unset");
         return 0;
     }
-    for (const char *p = epoch; *p; p++)
-        if (!isdigit((unsigned char)*p))
-            return -1;
-    errno = 0;
-    long long secs = strtoll(epoch, NULL, 10);
-    if (errno || secs > 253402300799LL) /* 9999-12-31 */
+    long long secs;
+    if (epoch_parse(epoch, &secs, err, errlen) != 0)
         return -1;
     time_t t = (time_t)secs;
     struct tm tm;
     if (!gmtime_r(&t, &tm))
-        return -1;
+        return err_set(err, errlen, "date %lld is out of range", secs);
     strftime(out, outlen, "%Y-%m-%d", &tm);
     return 0;
 }

@@ -32,12 +32,13 @@ struct report_provenance {
     struct report_git git;
 };
 
-/* Asks git about the work tree that holds DIR. */
+/* Asks git about the work tree that holds DIR (util/git.h). */
 void report_git_query(const char *dir, struct report_git *g);
 
 /* The UTC date "YYYY-MM-DD" of EPOCH (seconds), "unset" for NULL or "".
- * Returns 0, or -1 when EPOCH is not a non-negative integer. */
-int report_epoch_date(const char *epoch, char *out, size_t outlen);
+ * Returns 0, or -1 with util/epoch.h's message when EPOCH is not a number
+ * of seconds. */
+int report_epoch_date(const char *epoch, char *out, size_t outlen, char *err, size_t errlen);
 
 int report_provenance_html(const struct report_provenance *p, struct report_inputs *in,
                            struct report_buf *out, struct report_err *e);

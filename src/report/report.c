@@ -603,8 +603,9 @@ static int parse_source(struct ctx *c)
 
 static int run_passes(struct ctx *c)
 {
-    if (report_epoch_date(c->o->epoch, c->date, sizeof c->date) != 0) {
-        report_fail(&c->e, 0, "SOURCE_DATE_EPOCH='%s' is not a number of seconds", c->o->epoch);
+    char msg[sizeof c->e.msg];
+    if (report_epoch_date(c->o->epoch, c->date, sizeof c->date, msg, sizeof msg) != 0) {
+        report_fail(&c->e, 0, "%s", msg);
         return -1;
     }
     if (parse_source(c) != 0 || collect_directives(c) != 0 || expand_blocks(c) != 0)
