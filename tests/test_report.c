@@ -547,6 +547,30 @@ static void test_errors(struct tally *t)
     too_many_measures(t);
 }
 
+/* A trend with a number on the left (analysis/claim.h: A and B are NAME.KEY
+ * or a number) is judged as its mirror is, the number in the measure's
+ * unit. The report printed the number as "" and refused the claim with
+ * "'': expected CASE.KEY or a number". */
+static void number_on_the_left(struct tally *t)
+{
+    write_text("left-claims.ini",
+               "[below]\nstatement = P3\nclaim = Slower than 100 ms\npaper = slow\n"
+               "basis = predicted\ntest = 100 < transient-100bar.t_settle_ms\n"
+               "[above]\nstatement = P3\nclaim = Faster than 100 ms\npaper = fast\n"
+               "basis = predicted\ntest = 100 > transient-100bar.t_settle_ms\n");
+    write_source("left.md", "```prv claims\nfile: left-claims.ini\ncsv: left-claims.csv\n```\n");
+    char err[4096] = "";
+    CHECK(t, build("left.md", "out/left.html", "0", err, sizeof err) == 0,
+          "a number on the left of a trend: %s", err);
+    char *csv = read_out("out/left-claims.csv");
+    CHECK(t, csv && strstr(csv, "\"below\",\"Slower than 100 ms\",\"slow\",\"100 ms vs 116 ms\","
+                               "\"reproduced\",\"predicted\"\n") &&
+                 strstr(csv, "\"above\",\"Faster than 100 ms\",\"fast\",\"100 ms vs 116 ms\","
+                             "\"not reproduced\",\"predicted\"\n"),
+          "the number in the measure's unit, judged against it: %s", csv ? csv : "(none)");
+    free(csv);
+}
+
 /* ---- The command and the small modules -------------------------------------- */
 
 static void test_command(struct tally *t)
@@ -704,6 +728,7 @@ int main(void)
     test_tables(&t);
     test_deterministic(&t);
     test_errors(&t);
+    number_on_the_left(&t);
     test_command(&t);
     test_json_file(&t);
     if (!getenv("PRV_KEEP_FIXTURES"))

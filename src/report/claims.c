@@ -148,11 +148,14 @@ static int test_claim(struct sources *src, const char *text, enum verdict *v, ch
         b_text[CLAIM_NAME_MAX * 2];
     double a, b = NAN;
     claim_format(&c, a_text, sizeof a_text);
-    snprintf(a_text, sizeof a_text, "%s%s%s", c.lhs.is_number ? "" : c.lhs.name,
-             c.lhs.is_number ? "" : ".", c.lhs.is_number ? "" : c.lhs.key);
+    if (c.lhs.is_number)
+        snprintf(a_text, sizeof a_text, "%.17g", c.lhs.number);
+    else
+        snprintf(a_text, sizeof a_text, "%s.%s", c.lhs.name, c.lhs.key);
     if (operand(src, a_text, &a, ka, sizeof ka, err, errlen) != 0)
         return -1;
-    value_text(a, ka, ta, sizeof ta);
+    /* A number on the left is in the unit of the measure on the right. */
+    value_text(a, c.lhs.is_number ? c.rhs.key : ka, ta, sizeof ta);
     int trend = c.kind == CLAIM_GREATER || c.kind == CLAIM_LESS;
     if (trend) {
         if (c.rhs.is_number)
@@ -162,7 +165,7 @@ static int test_claim(struct sources *src, const char *text, enum verdict *v, ch
         if (operand(src, b_text, &b, kb, sizeof kb, err, errlen) != 0)
             return -1;
         value_text(b, c.rhs.is_number ? ka : kb, tb, sizeof tb);
-        *v = verdict_trend(a, b, c.kind == CLAIM_LESS, key_resolution(ka));
+        *v = verdict_trend(a, b, c.kind == CLAIM_LESS, key_resolution(c.lhs.is_number ? kb : ka));
         add_text(model, modellen, "%s vs %s", ta, tb);
         return 0;
     }
