@@ -137,42 +137,43 @@ static int operand(struct sources *src, const char *text, double *v, char *key, 
 
 /* ---- The test forms ------------------------------------------------------------ */
 
+/* claim_eval's lookup: a measure of a case, from its metrics. The message
+ * of a refusal (an unknown case or key, a text) is kept as the test's:
+ * claim_eval's own would say only "unknown measure". */
+struct case_lookup {
+    struct report_inputs *in;
+    char *err;
+    size_t errlen;
+};
+
+static int case_value(const char *name, const char *key, double *value, void *ctx)
+{
+    struct case_lookup *l = ctx;
+    return report_inputs_value(l->in, name, key, value, l->err, l->errlen);
+}
+
 /* A ~ V +- TOL, A in LO .. HI, A > B, A < B (analysis/claim.h). */
 static int test_claim(struct sources *src, const char *text, enum verdict *v, char *model,
                       size_t modellen, char *err, size_t errlen)
 {
     struct claim c;
-    if (claim_parse(text, &c, err, errlen) != 0)
+    struct claim_result r;
+    struct case_lookup l = {src->in, err, errlen};
+    if (claim_parse(text, &c, err, errlen) != 0 ||
+        claim_eval(&c, case_value, &l, &r, NULL, 0) != 0)
         return -1;
-    char ka[CLAIM_KEY_MAX], kb[CLAIM_KEY_MAX], ta[96], tb[96], a_text[CLAIM_NAME_MAX * 2],
-        b_text[CLAIM_NAME_MAX * 2];
-    double a, b = NAN;
-    claim_format(&c, a_text, sizeof a_text);
-    if (c.lhs.is_number)
-        snprintf(a_text, sizeof a_text, "%.17g", c.lhs.number);
-    else
-        snprintf(a_text, sizeof a_text, "%s.%s", c.lhs.name, c.lhs.key);
-    if (operand(src, a_text, &a, ka, sizeof ka, err, errlen) != 0)
-        return -1;
-    /* A number on the left is in the unit of the measure on the right. */
-    value_text(a, c.lhs.is_number ? c.rhs.key : ka, ta, sizeof ta);
-    int trend = c.kind == CLAIM_GREATER || c.kind == CLAIM_LESS;
-    if (trend) {
-        if (c.rhs.is_number)
-            snprintf(b_text, sizeof b_text, "%.17g", c.rhs.number);
-        else
-            snprintf(b_text, sizeof b_text, "%s.%s", c.rhs.name, c.rhs.key);
-        if (operand(src, b_text, &b, kb, sizeof kb, err, errlen) != 0)
-            return -1;
-        value_text(b, c.rhs.is_number ? ka : kb, tb, sizeof tb);
-        *v = verdict_trend(a, b, c.kind == CLAIM_LESS, key_resolution(c.lhs.is_number ? kb : ka));
-        add_text(model, modellen, "%s vs %s", ta, tb);
+    /* A number is in the unit of the measure on the other side. */
+    const char *ka = c.lhs.is_number ? c.rhs.key : c.lhs.key;
+    char ta[96], tb[96];
+    value_text(r.a, ka, ta, sizeof ta);
+    if (c.kind != CLAIM_GREATER && c.kind != CLAIM_LESS) {
+        *v = verdict_met(r.met);
+        add_text(model, modellen, "%s%s", ta, "");
         return 0;
     }
-    int met;
-    claim_check(&c, a, 0.0, &met);
-    *v = verdict_met(met);
-    add_text(model, modellen, "%s%s", ta, "");
+    value_text(r.b, c.rhs.is_number ? ka : c.rhs.key, tb, sizeof tb);
+    *v = verdict_trend(r.a, r.b, c.kind == CLAIM_LESS, key_resolution(ka));
+    add_text(model, modellen, "%s vs %s", ta, tb);
     return 0;
 }
 
