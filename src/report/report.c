@@ -549,16 +549,12 @@ static int expand_provenance(struct ctx *c)
 
 static void init_provenance(struct ctx *c)
 {
-    char dir[4096];
-    const char *slash = strrchr(c->o->source, '/');
-    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - c->o->source) : 1,
-             slash ? c->o->source : ".");
     c->prov.command = c->o->command;
     c->prov.prv_version = c->o->prv_version;
     c->prov.cases_dir = c->o->cases_dir;
     c->prov.epoch = c->o->epoch && c->o->epoch[0] ? c->o->epoch : NULL;
     c->prov.date = c->date;
-    report_git_query(dir[0] ? dir : "/", &c->prov.git);
+    report_git_query(c->source_dir[0] ? c->source_dir : "/", &c->prov.git);
 }
 
 /* ---- Output ------------------------------------------------------------------ */
