@@ -241,8 +241,7 @@ int design_key_check(const struct design_key *k, enum design_kind kind, int oute
 
 /* ---- The spec as a whole ---------------------------------------------------- */
 
-/* Every key of spec in one list: keys, then outer. */
-static const struct design_key *key_at(const struct design_spec *spec, size_t j)
+const struct design_key *design_key_at(const struct design_spec *spec, size_t j)
 {
     return j < spec->n_keys ? &spec->keys[j] : &spec->outer[j - spec->n_keys];
 }
@@ -251,11 +250,11 @@ static int check_keys(const struct design_spec *spec, char *err, size_t errlen)
 {
     size_t n = spec->n_keys + spec->n_outer;
     for (size_t j = 0; j < n; j++) {
-        const struct design_key *k = key_at(spec, j);
+        const struct design_key *k = design_key_at(spec, j);
         if (design_key_check(k, spec->kind, j >= spec->n_keys, err, errlen) != 0)
             return k->param ? err_prefix(err, errlen, "%s: ", k->param->name) : -1;
         for (size_t i = 0; i < j; i++)
-            if (strcmp(key_at(spec, i)->param->name, k->param->name) == 0)
+            if (strcmp(design_key_at(spec, i)->param->name, k->param->name) == 0)
                 return err_set(err, errlen, "%s: varied twice: expected each key once",
                                k->param->name);
     }

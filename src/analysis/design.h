@@ -115,6 +115,10 @@ int design_key_check(const struct design_key *k, enum design_kind kind, int oute
  * precision. */
 double design_quantile(const struct design_key *k, double u);
 
+/* Key j of spec, j < n_keys + n_outer: the design keys, then the outer
+ * keys, in the order of a design's columns. */
+const struct design_key *design_key_at(const struct design_spec *spec, size_t j);
+
 /* Builds the runs of spec into *d. Returns 0, or -1 with a message and *d
  * left empty (nothing to free). */
 int design_build(const struct design_spec *spec, struct design *d, char *err, size_t errlen);

@@ -36,7 +36,7 @@ static void csv_text(FILE *fp, const char *text)
 
 static const struct param_def *column_param(const struct study_def *sd, size_t j)
 {
-    return j < sd->spec.n_keys ? sd->spec.keys[j].param : sd->spec.outer[j - sd->spec.n_keys].param;
+    return design_key_at(&sd->spec, j)->param;
 }
 
 /* A key's value in its display unit, a choice as its word. */

@@ -135,11 +135,6 @@ static void append_item(char *out, size_t outlen, const char *text)
         snprintf(out + used, outlen - used, "%s%s", used ? ", " : "", text);
 }
 
-static const struct param_def *column_param(const struct study_def *sd, size_t j)
-{
-    return j < sd->spec.n_keys ? sd->spec.keys[j].param : sd->spec.outer[j - sd->spec.n_keys].param;
-}
-
 static double run_value(const struct study_result *res, size_t k, size_t j)
 {
     return res->design.x[k * res->design.n_cols + j];
@@ -168,7 +163,8 @@ static void append_keys(const struct study_view *v, size_t k, size_t from, size_
 {
     for (size_t j = from; j < to; j++) {
         char item[TEXT_MAX];
-        key_value(column_param(v->sd, j), run_value(v->res, k, j), item, sizeof item);
+        key_value(design_key_at(&v->sd->spec, j)->param, run_value(v->res, k, j), item,
+                  sizeof item);
         append_item(out, outlen, item);
     }
 }
@@ -454,7 +450,7 @@ static void r_text(double r, char *out, size_t outlen)
  * in v->b; returns how many. */
 static size_t gather_pairs(struct study_view *v, size_t g, size_t j)
 {
-    const struct param_def *p = column_param(v->sd, j);
+    const struct param_def *p = design_key_at(&v->sd->spec, j)->param;
     size_t n = 0;
     for (size_t i = 0; i < v->res->design.n_design_runs; i++) {
         size_t k = outer_run(v->res, g, i);
@@ -469,7 +465,7 @@ static size_t gather_pairs(struct study_view *v, size_t g, size_t j)
 static int scatter_figure(struct study_view *v, const struct measure_def *d, size_t j,
                           char *err, size_t errlen)
 {
-    const struct param_def *p = column_param(v->sd, j);
+    const struct param_def *p = design_key_at(&v->sd->spec, j)->param;
     char key[64], title[2 * TEXT_MAX], xlabel[128], ylabel[128], kind[256];
     casefig_key_markup(p->name, key, sizeof key);
     title_text(v, d, key, title, sizeof title);
@@ -530,7 +526,7 @@ static int grid_stride(const struct study_view *v, size_t *stride, char *err, si
 static int grid_line(struct plot_figure *fig, int panel, struct study_view *v, size_t g,
                      size_t c, size_t stride, struct point *pts, char *err, size_t errlen)
 {
-    const struct param_def *p = column_param(v->sd, 0);
+    const struct param_def *p = design_key_at(&v->sd->spec, 0)->param;
     size_t levels = v->res->design.n_design_runs / stride;
     for (size_t i = 0; i < levels; i++) {
         size_t k = outer_run(v->res, g, i * stride + c);
@@ -561,7 +557,7 @@ static int grid_figure(struct study_view *v, const struct measure_def *d, char *
     if (grid_stride(v, &stride, err, errlen) != 0)
         return -1;
     int panels = grid_panels(v, stride);
-    const struct param_def *p = column_param(v->sd, 0);
+    const struct param_def *p = design_key_at(&v->sd->spec, 0)->param;
     char key[64], title[2 * TEXT_MAX], xlabel[128], ylabel[128];
     casefig_key_markup(p->name, key, sizeof key);
     title_text(v, d, key, title, sizeof title);
