@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "util/error.h"
+#include "render/case_figures.h"
 #include "render/datasheet_page.h"
 #include "render/figures.h"
 
@@ -471,16 +472,10 @@ struct plot_figure *dsdoc_chart(const struct datasheet *ds, enum dsdoc_chart cha
 int dsdoc_write_charts(struct outset *set, const char *stem, const struct datasheet *ds,
                        char *err, size_t errlen)
 {
-    for (int c = 0; c < DSDOC_N_CHARTS; c++) {
-        struct plot_figure *fig = dsdoc_chart(ds, (enum dsdoc_chart)c, err, errlen);
-        if (!fig)
+    const struct casefig_out out = {.set = set}; /* no PDF, the default resolution */
+    for (int c = 0; c < DSDOC_N_CHARTS; c++)
+        if (casefig_emit(dsdoc_chart(ds, (enum dsdoc_chart)c, err, errlen), &out, stem,
+                         dsdoc_chart_name((enum dsdoc_chart)c), err, errlen) != 0)
             return -1;
-        char name[1024];
-        snprintf(name, sizeof name, "%s-%s", stem, dsdoc_chart_name((enum dsdoc_chart)c));
-        int rc = fig_write(fig, set, name, 0, 0, err, errlen);
-        plot_figure_free(fig);
-        if (rc != 0)
-            return -1;
-    }
     return 0;
 }
