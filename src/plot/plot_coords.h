@@ -39,6 +39,7 @@ struct plot_geom {
     struct plot_rect legend[PLOT_MAX_PANELS]; /* pt; zero size: none */
     double legend_w[PLOT_MAX_PANELS], legend_h[PLOT_MAX_PANELS];
     double legend_row;
+    double legend_line;                  /* one line of a legend label, pt */
     struct plot_fixed_text text;
 };
 

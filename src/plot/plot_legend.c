@@ -23,25 +23,22 @@ static struct plot_text_req legend_text(const struct plot_figure *fig,
                                   .max_lines = 2};
 }
 
-/* The height of a label's row: one legend row, and a line more for a label
- * too long for one (wrapped rather than cut, so the legend hides nothing). */
-static double entry_height(struct plot_canvas *cv, const struct plot_figure *fig,
-                           const struct plot_geom *g, const char *label)
+/* The height of the row of a label h high: one legend row, and a line more
+ * for a label too long for one (wrapped rather than cut, so the legend
+ * hides nothing). */
+static double entry_height(const struct plot_geom *g, double h)
 {
-    double w, h, one_w, one_h;
-    struct plot_text_req q = legend_text(fig, label), one = legend_text(fig, "Mg");
-    plot_text_size(cv, &q, &w, &h);
-    plot_text_size(cv, &one, &one_w, &one_h);
-    return h > 1.5 * one_h ? g->legend_row + (h - one_h) : g->legend_row;
+    return h > 1.5 * g->legend_line ? g->legend_row + (h - g->legend_line) : g->legend_row;
 }
 
 void plot_legend_measure(struct plot_canvas *cv, const struct plot_figure *fig,
                          struct plot_geom *g)
 {
     double w, h;
-    struct plot_text_req sample = plot_text_tick("Mg");
+    struct plot_text_req sample = plot_text_tick("Mg"), line = legend_text(fig, "Mg");
     plot_text_size(cv, &sample, &w, &h);
     g->legend_row = fmax(h, 9.0);
+    plot_text_size(cv, &line, &w, &g->legend_line);
     for (int p = 0; p < fig->n_panels; p++) {
         const struct plot_panel *pn = &fig->panel[p];
         double widest = 0, rows_h = 0;
@@ -52,7 +49,7 @@ void plot_legend_measure(struct plot_canvas *cv, const struct plot_figure *fig,
             struct plot_text_req q = legend_text(fig, pn->series[i].label);
             plot_text_size(cv, &q, &w, &h);
             widest = fmax(widest, w);
-            rows_h += entry_height(cv, fig, g, pn->series[i].label);
+            rows_h += entry_height(g, h);
             rows++;
         }
         g->legend_w[p] = rows ? 2 * legend_pad + legend_sample + 4 + widest : 0;
@@ -167,9 +164,11 @@ void plot_legend_draw(struct plot_canvas *cv, const struct plot_figure *fig,
         const struct plot_series *s = &pn->series[i];
         if (!s->label)
             continue;
-        double row_h = entry_height(cv, fig, g, s->label), y = top + row_h / 2;
-        draw_sample(cv->cr, s, sample_x, y);
         struct plot_text_req q = legend_text(fig, s->label);
+        double w, h;
+        plot_text_size(cv, &q, &w, &h);
+        double row_h = entry_height(g, h), y = top + row_h / 2;
+        draw_sample(cv->cr, s, sample_x, y);
         struct plot_text_place at = {sample_x + legend_sample + 4, y, 0, 0.5, 0,
                                      PLOT_TEXT_LEGEND, p};
         plot_text_draw(cv, &q, &at);
