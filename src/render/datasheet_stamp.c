@@ -12,19 +12,7 @@
 #include "util/epoch.h"
 #include "util/error.h"
 #include "util/git.h"
-
-/* The directory part of path ("." when it has none) and its last part. */
-static void split_path(const char *path, char *dir, size_t dirlen, const char **base)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash) {
-        snprintf(dir, dirlen, ".");
-        *base = path;
-        return;
-    }
-    snprintf(dir, dirlen, "%.*s", slash == path ? 1 : (int)(slash - path), path);
-    *base = slash + 1;
-}
+#include "util/outset.h"
 
 /* When FILE last changed: its last commit, or its modification time when
  * git does not track it or it has uncommitted changes. *committed says
@@ -33,10 +21,11 @@ static long long file_date(const char *file, int *committed)
 {
     char dir[CASE_PATH_MAX], out[64];
     const char *base;
-    split_path(file, dir, sizeof dir, &base);
+    if (outset_split(file, dir, sizeof dir, &base, NULL, 0) != 0)
+        base = NULL; /* not a file's path: no git */
     const char *status_args[] = {"status", "--porcelain", "--", base, NULL};
     const char *log_args[] = {"log", "-1", "--format=%ct", "--", base, NULL};
-    if (git_lines(dir, status_args, out, sizeof out) == 0 &&
+    if (base && git_lines(dir, status_args, out, sizeof out) == 0 &&
         git_lines(dir, log_args, out, sizeof out) == 1 && isdigit((unsigned char)out[0])) {
         *committed = 1;
         return strtoll(out, NULL, 10);
@@ -97,10 +86,10 @@ static void program_commit(char *out, size_t outlen)
     if (n <= 0)
         return;
     exe[n] = '\0';
-    split_path(exe, dir, sizeof dir, &base);
     const char *head_args[] = {"rev-parse", "HEAD", NULL};
     const char *status_args[] = {"status", "--porcelain", "--untracked-files=no", NULL};
-    if (git_lines(dir, head_args, head, sizeof head) != 1 || strlen(head) < 12)
+    if (outset_split(exe, dir, sizeof dir, &base, NULL, 0) != 0 ||
+        git_lines(dir, head_args, head, sizeof head) != 1 || strlen(head) < 12)
         return;
     int changed = git_lines(dir, status_args, first, sizeof first);
     snprintf(out, outlen, "%.12s%s", head, changed > 0 ? " + changes" : "");
