@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <glib.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
@@ -20,7 +21,7 @@ struct study_view {
     const struct casefig_out *out;
     const struct study_def *sd;
     const struct study_result *res;
-    char name[TEXT_MAX];         /* the study's name as markup */
+    char *name;                  /* the study's name as markup (g_free) */
     char (*outer)[TEXT_MAX];     /* per outer point "p<sub>set</sub> = 100 bar"; "" without */
     double *m;                   /* the measure per run, display unit; NAN: left out */
     double *a, *b;               /* scratch, a value per run each */
@@ -114,18 +115,6 @@ static size_t bin_of(const struct studyfig_bins *b, double v)
 }
 
 /* ---- Words on the figures ------------------------------------------------------ */
-
-/* Text as pango markup: &, < and > escaped. */
-static void markup_text(const char *text, char *out, size_t outlen)
-{
-    size_t used = 0;
-    out[0] = '\0';
-    for (const char *c = text; *c && used + 6 < outlen; c++) {
-        const char *esc = *c == '&' ? "&amp;" : *c == '<' ? "&lt;" : *c == '>' ? "&gt;" : NULL;
-        used += esc ? (size_t)snprintf(out + used, outlen - used, "%s", esc)
-                    : (size_t)snprintf(out + used, outlen - used, "%c", *c);
-    }
-}
 
 /* Appends ", TEXT" (or TEXT to an empty out). */
 static void append_item(char *out, size_t outlen, const char *text)
@@ -324,7 +313,7 @@ static int view_open(struct study_view *v, const struct casefig_out *out,
     v->b = malloc(n * sizeof *v->b);
     if (!v->outer || !v->m || !v->a || !v->b)
         return err_set(err, errlen, "figures of study %s: out of memory", sd->name);
-    markup_text(sd->name, v->name, sizeof v->name);
+    v->name = g_markup_escape_text(sd->name, -1);
     for (size_t g = 0; g < d->n_outer_points && d->n_design_runs > 0; g++)
         append_keys(v, outer_run(res, g, 0), sd->spec.n_keys, d->n_cols, v->outer[g], TEXT_MAX);
     return 0;
@@ -332,6 +321,7 @@ static int view_open(struct study_view *v, const struct casefig_out *out,
 
 static void view_close(struct study_view *v)
 {
+    g_free(v->name);
     free(v->outer);
     free(v->m);
     free(v->a);
