@@ -3,6 +3,7 @@
 
 #include <ctype.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -114,10 +115,15 @@ static void value_text(double v, const char *key, char *out, size_t outlen)
              isfinite(v) ? unit : "");
 }
 
-static void add_text(char *out, size_t outlen, const char *fmt, const char *a, const char *b)
+/* Appends to the text at out. */
+static void add_text(char *out, size_t outlen, const char *fmt, ...) PRV_PRINTF(3, 4);
+static void add_text(char *out, size_t outlen, const char *fmt, ...)
 {
     size_t n = strlen(out);
-    snprintf(out + n, outlen - n, fmt, a, b);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(out + n, outlen - n, fmt, ap);
+    va_end(ap);
 }
 
 /* CASE.KEY or a number. */
@@ -168,7 +174,7 @@ static int test_claim(struct sources *src, const char *text, enum verdict *v, ch
     value_text(r.a, ka, ta, sizeof ta);
     if (c.kind != CLAIM_GREATER && c.kind != CLAIM_LESS) {
         *v = verdict_met(r.met);
-        add_text(model, modellen, "%s%s", ta, "");
+        add_text(model, modellen, "%s", ta);
         return 0;
     }
     value_text(r.b, c.rhs.is_number ? ka : c.rhs.key, tb, sizeof tb);
@@ -212,7 +218,7 @@ static int test_change(struct sources *src, const struct words *ws, enum verdict
     value_text(b, kb, tb, sizeof tb);
     snprintf(pct, sizeof pct, " (%+.0f %%)", 100.0 * (a - b) / fabs(b));
     add_text(model, modellen, "%s vs %s", ta, tb);
-    add_text(model, modellen, "%s%s", isfinite(a) && isfinite(b) ? pct : "", "");
+    add_text(model, modellen, "%s", isfinite(a) && isfinite(b) ? pct : "");
     return 0;
 }
 
@@ -259,6 +265,51 @@ static const struct studytab *study_operand(struct sources *src, const char *tex
     return st;
 }
 
+/* The rows a study test reads: those of STUDY.KEY that "where ..." keeps. */
+struct study_rows {
+    const struct studytab *st;
+    char key[CLAIM_KEY_MAX];
+    int xcol;      /* the column the test is over, or -1 */
+    double *x, *y; /* n values of column xcol (x NULL without one) and of KEY */
+    size_t n;
+};
+
+/* Fills r with the rows of STUDY.KEY (word 1) that the conditions from word
+ * 4 on keep, and their values of column OVER (NULL: none) as x. Returns 0,
+ * or -1 with a message; study_rows_free(r) either way. */
+static int study_rows(struct sources *src, const struct words *ws, const char *over,
+                      struct study_rows *r, char *err, size_t errlen)
+{
+    int col;
+    *r = (struct study_rows){.xcol = -1};
+    r->st = study_operand(src, ws->w[1], &col, r->key, sizeof r->key, err, errlen);
+    if (!r->st)
+        return -1;
+    if (over && (r->xcol = studytab_col(r->st, over)) < 0)
+        return err_set(err, errlen, "%s.study.csv has no column '%s'", r->st->name, over);
+    size_t rows = r->st->n_rows, stride = r->st->n_cols;
+    unsigned char *keep = malloc(rows + 1);
+    r->y = malloc((rows + 1) * sizeof *r->y);
+    r->x = over ? malloc((rows + 1) * sizeof *r->x) : NULL;
+    int rc = keep && r->y && (r->x || !over) ? where_rows(r->st, ws, 4, keep, err, errlen)
+                                             : err_set(err, errlen, "out of memory");
+    for (size_t k = 0; rc == 0 && k < rows; k++) {
+        if (!keep[k])
+            continue;
+        if (over)
+            r->x[r->n] = r->st->cells[k * stride + (size_t)r->xcol];
+        r->y[r->n++] = r->st->cells[k * stride + (size_t)col];
+    }
+    free(keep);
+    return rc;
+}
+
+static void study_rows_free(struct study_rows *r)
+{
+    free(r->x);
+    free(r->y);
+}
+
 struct xy {
     double x, y;
 };
@@ -273,41 +324,32 @@ static int by_x(const void *a, const void *b)
 static int test_optimum(struct sources *src, const struct words *ws, enum verdict *v,
                         char *model, size_t modellen, char *err, size_t errlen)
 {
-    int col, xcol;
-    char key[CLAIM_KEY_MAX];
     if (ws->n < 4 || strcmp(ws->w[2], "over"))
         return err_set(err, errlen, "expected 'min|max STUDY.KEY over COLUMN [where ...]'");
-    const struct studytab *st = study_operand(src, ws->w[1], &col, key, sizeof key, err, errlen);
-    if (!st)
-        return -1;
-    if ((xcol = studytab_col(st, ws->w[3])) < 0)
-        return err_set(err, errlen, "%s.study.csv has no column '%s'", st->name, ws->w[3]);
-    unsigned char *keep = malloc(st->n_rows + 1);
-    struct xy *pts = malloc((st->n_rows + 1) * sizeof *pts);
-    double *y = malloc((st->n_rows + 1) * sizeof *y);
-    int rc = keep && pts && y ? where_rows(st, ws, 4, keep, err, errlen)
-                              : err_set(err, errlen, "out of memory");
-    size_t n = 0;
-    for (size_t r = 0; rc == 0 && r < st->n_rows; r++)
-        if (keep[r])
-            pts[n++] = (struct xy){st->cells[r * st->n_cols + (size_t)xcol],
-                                   st->cells[r * st->n_cols + (size_t)col]};
+    struct study_rows r;
+    int rc = study_rows(src, ws, ws->w[3], &r, err, errlen);
+    struct xy *pts = rc == 0 ? malloc((r.n + 1) * sizeof *pts) : NULL;
+    if (rc == 0 && !pts)
+        rc = err_set(err, errlen, "out of memory");
     if (rc == 0) {
+        size_t n = r.n, at = 0;
+        for (size_t i = 0; i < n; i++)
+            pts[i] = (struct xy){r.x[i], r.y[i]};
         qsort(pts, n, sizeof *pts, by_x);
         for (size_t i = 0; i < n; i++)
-            y[i] = pts[i].y;
-        size_t at = 0;
+            r.y[i] = pts[i].y;
         int maximum = !strcmp(ws->w[0], "max");
-        *v = verdict_optimum(y, n, maximum, key_resolution(key), &at);
+        *v = verdict_optimum(r.y, n, maximum, key_resolution(r.key), &at);
         char unit[32], text[400], val[96];
-        studytab_col_unit(st, xcol, unit, sizeof unit);
-        value_text(n ? y[at] : NAN, key, val, sizeof val);
+        studytab_col_unit(r.st, r.xcol, unit, sizeof unit);
+        value_text(n ? r.y[at] : NAN, r.key, val, sizeof val);
         snprintf(text, sizeof text, "%s %s at %s = %.4g%s%s%s", maximum ? "max" : "min", val,
                  ws->w[3], n ? pts[at].x : NAN, unit[0] ? " " : "", unit,
                  n && (at == 0 || at + 1 == n) ? ", an end of the range" : "");
-        add_text(model, modellen, "%s%s", text, "");
+        add_text(model, modellen, "%s", text);
     }
-    free(keep), free(pts), free(y);
+    free(pts);
+    study_rows_free(&r);
     return rc;
 }
 
@@ -315,39 +357,28 @@ static int test_optimum(struct sources *src, const struct words *ws, enum verdic
 static int test_spread(struct sources *src, const struct words *ws, enum verdict *v,
                        char *model, size_t modellen, char *err, size_t errlen)
 {
-    int col;
-    char key[CLAIM_KEY_MAX];
     double share;
     if (ws->n < 4 || strcmp(ws->w[2], ">=") || parse_number(ws->w[3], &share) != 0)
         return err_set(err, errlen, "expected 'spread STUDY.KEY >= PERCENT [where ...]'");
-    const struct studytab *st = study_operand(src, ws->w[1], &col, key, sizeof key, err, errlen);
-    if (!st)
-        return -1;
-    unsigned char *keep = malloc(st->n_rows + 1);
-    double *vals = malloc((st->n_rows + 1) * sizeof *vals);
-    int rc = keep && vals ? where_rows(st, ws, 4, keep, err, errlen)
-                          : err_set(err, errlen, "out of memory");
-    size_t n = 0;
-    for (size_t r = 0; rc == 0 && r < st->n_rows; r++)
-        if (keep[r])
-            vals[n++] = st->cells[r * st->n_cols + (size_t)col];
+    struct study_rows r;
     struct summary_stats s;
+    int rc = study_rows(src, ws, NULL, &r, err, errlen);
     if (rc == 0)
-        rc = summary_stats(vals, 1, n, &s, err, errlen);
+        rc = summary_stats(r.y, 1, r.n, &s, err, errlen);
     if (rc == 0) {
         double width = s.q95 - s.q05, rel = width / fabs(s.q50);
         *v = !(s.n >= 3) ? VERDICT_NOT_REPRODUCED
-             : width <= verdict_resolution(s.q50, key_resolution(key)) ? VERDICT_NO_EFFECT
-             : rel >= share / 100.0                                     ? VERDICT_REPRODUCED
-                                                                        : VERDICT_NOT_REPRODUCED;
+             : width <= verdict_resolution(s.q50, key_resolution(r.key)) ? VERDICT_NO_EFFECT
+             : rel >= share / 100.0                                       ? VERDICT_REPRODUCED
+                                                                          : VERDICT_NOT_REPRODUCED;
         char lo[96], hi[96], text[320];
-        value_text(s.q05, key, lo, sizeof lo);
-        value_text(s.q95, key, hi, sizeof hi);
+        value_text(s.q05, r.key, lo, sizeof lo);
+        value_text(s.q95, r.key, hi, sizeof hi);
         snprintf(text, sizeof text, "%s to %s over %zu runs (%.0f %% of the median)", lo, hi, s.n,
                  100.0 * rel);
-        add_text(model, modellen, "%s%s", text, "");
+        add_text(model, modellen, "%s", text);
     }
-    free(keep), free(vals);
+    study_rows_free(&r);
     return rc;
 }
 
@@ -446,7 +477,7 @@ static int evaluate(const struct ini_doc *doc, struct paper_claim *pc, struct so
             return ini_entry_fail(doc, pc->test, 0, err, errlen, "more than %d tests", MAX_TESTS);
         char msg[1024];
         if (n)
-            add_text(pc->model_text, sizeof pc->model_text, "%s%s", "; ", "");
+            add_text(pc->model_text, sizeof pc->model_text, "; ");
         if (eval_test(src, t, &v[n], pc->model_text, sizeof pc->model_text, msg, sizeof msg) != 0)
             return ini_entry_fail(doc, pc->test, (size_t)(t - list), err, errlen, "%s", msg);
         n++;
