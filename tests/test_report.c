@@ -571,6 +571,31 @@ static void number_on_the_left(struct tally *t)
     free(csv);
 }
 
+/* The spec's conditions with each of their four comparisons, in the
+ * yield's heading: the report wrote every comparison but >= as <=, so that
+ * "zeta_lin > 0.1" read "ζ_lin ≤ 0.1". One it does not know stays as written. */
+static void spec_comparisons(struct tally *t)
+{
+    write_text("data/ops.summary.json",
+               "{\"study\": \"ops\", \"runs\": 5, \"failed\": 0,\n"
+               " \"spec\": [\"zeta_lin > 0.1\", \"t_settle_ms < 200\", \"overshoot_bar <= 5\",\n"
+               "          \"p_peak_bar >= 90\", \"zeta_lin == 0.2\"],\n"
+               " \"groups\": [{\"outer\": {}, \"runs\": 5, \"failed\": 0,\n"
+               "   \"measures\": {\"zeta_lin\": {\"q05\": 0.05, \"q50\": 0.06, \"q95\": 0.07}},\n"
+               "   \"yield\": {\"met\": 4, \"of\": 5, \"share\": 0.8, \"wilson95\": [0.376, 0.964]}}]}\n");
+    write_source("ops.md", "```prv study\nstudy: ops\nmeasures: zeta_lin\n```\n");
+    char err[4096] = "";
+    CHECK(t, build("ops.md", "out/ops.html", "0", err, sizeof err) == 0, "the spec's comparisons: %s",
+          err);
+    char *html = read_out("out/ops.html");
+    CHECK(t, html && strstr(html, "&#950;<sub>lin</sub> &gt; 0.1, T<sub>s</sub> &lt; 200&#160;ms, "
+                                  "P<sub>1</sub> &#8804; 5&#160;bar, p<sub>1,peak</sub> &#8805; 90&#160;bar, "
+                                  "zeta_lin == 0.2<br>"),
+          "each comparison as it is: %.300s", html && strstr(html, "yield<br>")
+                                                ? strstr(html, "yield<br>") : "(none)");
+    free(html);
+}
+
 /* ---- The command and the small modules -------------------------------------- */
 
 static void test_command(struct tally *t)
@@ -729,6 +754,7 @@ int main(void)
     test_deterministic(&t);
     test_errors(&t);
     number_on_the_left(&t);
+    spec_comparisons(&t);
     test_command(&t);
     test_json_file(&t);
     if (!getenv("PRV_KEEP_FIXTURES"))

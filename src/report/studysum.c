@@ -9,6 +9,7 @@
 #include <jansson.h>
 
 #include "analysis/measures.h"
+#include "analysis/summary.h"
 #include "report/format.h"
 
 static double number(json_t *obj, const char *key)
@@ -131,20 +132,25 @@ static void yield_cell(struct report_buf *out, json_t *y)
 }
 
 /* A condition of the spec, "zeta_lin >= 0.1", with the measure's symbol
- * and unit: "ζ<sub>lin</sub> ≥ 0.1". */
+ * and unit: "ζ<sub>lin</sub> ≥ 0.1"; one that names no measure or
+ * comparison (analysis/summary.h) as it is written. */
 static void spec_html(struct report_buf *out, const char *cond)
 {
+    static const char *const op_html[] = {[SUMMARY_LE] = "&#8804;", [SUMMARY_GE] = "&#8805;",
+                                          [SUMMARY_LT] = "&lt;", [SUMMARY_GT] = "&gt;"};
     char key[64], op[4], value[64];
+    enum summary_op o;
     const struct measure_def *d = NULL;
-    if (cond && sscanf(cond, "%63s %3s %63s", key, op, value) == 3)
+    if (cond && sscanf(cond, "%63s %3s %63s", key, op, value) == 3 &&
+        summary_op_parse(op, &o, NULL, 0) == 0)
         d = measure_find(key);
     if (!d) {
         report_buf_html(out, cond ? cond : "");
         return;
     }
     const char *unit = report_key_unit(key);
-    report_buf_printf(out, "%s %s %s%s%s", d->symbol, !strcmp(op, ">=") ? "&#8805;" : "&#8804;",
-                      value, unit[0] ? "&#160;" : "", unit);
+    report_buf_printf(out, "%s %s %s%s%s", d->symbol, op_html[o], value, unit[0] ? "&#160;" : "",
+                      unit);
 }
 
 static void header(struct report_buf *out, char **keys, int n_keys, int has_yield, json_t *spec)
