@@ -18,8 +18,8 @@ static double number(json_t *obj, const char *key)
     return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
-/* A quantile of a measure, to four digits: the spread of a study is in the
- * third. */
+/* A number of the table, a quantile of a measure or an outer key's value,
+ * to four digits: the spread of a study is in the third. */
 static void cell_value(struct report_buf *out, double v)
 {
     char text[64];
@@ -67,9 +67,8 @@ static void outer_key(struct report_buf *out, const char *heading, json_t *v)
         report_buf_html(out, json_string_value(v));
         return;
     }
-    char text[64];
-    report_format_display(json_number_value(v), "%.4g", text, sizeof text);
-    report_buf_printf(out, " = %s", text);
+    report_buf_add(out, " = ");
+    cell_value(out, json_number_value(v));
     if (open && close) {
         report_buf_add(out, "&#160;");
         unit_html(out, open + 2, (size_t)(close - open - 2));
