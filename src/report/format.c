@@ -108,21 +108,17 @@ void report_key_header(const char *key, char *out, size_t outlen)
                  unit[0] ? " <span class=\"unit\">[" : "", unit, unit[0] ? "]</span>" : "");
         return;
     }
-    const char *label = NULL;
+    /* Otherwise the key without its unit suffix, '_' and '.' read as blanks. */
     char stem[128];
-    {
-        /* The key without its unit suffix, '_' and '.' read as blanks. */
-        size_t n = 0, cut = strlen(key);
-        const char *under = strrchr(key, '_');
-        if (report_key_unit(key)[0] && under)
-            cut = (size_t)(under - key);
-        for (size_t i = 0; i < cut && n + 1 < sizeof stem; i++)
-            stem[n++] = (key[i] == '_' || key[i] == '.') ? ' ' : key[i];
-        stem[n] = '\0';
-        label = stem;
-    }
+    size_t n = 0, cut = strlen(key);
+    const char *under = strrchr(key, '_');
+    if (unit[0] && under)
+        cut = (size_t)(under - key);
+    for (size_t i = 0; i < cut && n + 1 < sizeof stem; i++)
+        stem[n++] = (key[i] == '_' || key[i] == '.') ? ' ' : key[i];
+    stem[n] = '\0';
     if (unit[0])
-        snprintf(out, outlen, "%s <span class=\"unit\">[%s]</span>", label, unit);
+        snprintf(out, outlen, "%s <span class=\"unit\">[%s]</span>", stem, unit);
     else
-        snprintf(out, outlen, "%s", label);
+        snprintf(out, outlen, "%s", stem);
 }
