@@ -26,14 +26,6 @@ char *report_trim(char *text)
     return text;
 }
 
-static char *dup_text(const char *s)
-{
-    char *d = malloc(strlen(s) + 1);
-    if (d)
-        strcpy(d, s);
-    return d;
-}
-
 static int allowed_key(const char *allowed, const char *key)
 {
     size_t len = strlen(key);
@@ -75,7 +67,7 @@ static int add_row(struct report_block *b, const char *text, int line, struct re
         report_fail(e, line, "prv %s: more than %d rows", b->type, REPORT_BLOCK_ROWS);
         return -1;
     }
-    b->rows[b->n_rows] = dup_text(text);
+    b->rows[b->n_rows] = strdup(text);
     if (!b->rows[b->n_rows]) {
         report_fail(e, line, "out of memory");
         return -1;
@@ -108,7 +100,7 @@ static int add_field(struct report_block *b, char *text, int line, const char *a
     }
     struct report_field *f = &b->fields[b->n_fields++];
     snprintf(f->key, sizeof f->key, "%s", key);
-    f->value = dup_text(value);
+    f->value = strdup(value);
     f->line = line;
     return f->value ? 0 : (report_fail(e, line, "out of memory"), -1);
 }
@@ -134,7 +126,7 @@ int report_block_parse(struct report_block *b, const char *type, const char *bod
     memset(b, 0, sizeof *b);
     snprintf(b->type, sizeof b->type, "%s", type);
     b->line = fence_line;
-    char *copy = dup_text(body ? body : "");
+    char *copy = strdup(body ? body : "");
     if (!copy) {
         report_fail(e, fence_line, "out of memory");
         return -1;

@@ -39,10 +39,9 @@ int report_inputs_set_verdict(struct report_inputs *in, const char *id, const ch
     if (!grown)
         return -1;
     in->verdicts = grown;
-    char *copy = malloc(strlen(id) + 1);
+    char *copy = strdup(id);
     if (!copy)
         return -1;
-    strcpy(copy, id);
     in->verdicts[in->n_verdicts++] = (struct report_verdict){copy, verdict};
     return 0;
 }
@@ -53,14 +52,6 @@ const char *report_inputs_verdict(const struct report_inputs *in, const char *id
         if (!strcmp(in->verdicts[i].id, id))
             return in->verdicts[i].verdict;
     return NULL;
-}
-
-static char *dup_text(const char *s)
-{
-    char *d = malloc(strlen(s) + 1);
-    if (d)
-        strcpy(d, s);
-    return d;
 }
 
 static void record(struct report_inputs *in, const char *path, const char *data, size_t len)
@@ -77,7 +68,7 @@ static void record(struct report_inputs *in, const char *path, const char *data,
         in->cap_files = cap;
     }
     struct report_input_file *f = &in->files[in->n_files];
-    f->path = dup_text(path);
+    f->path = strdup(path);
     if (!f->path)
         return;
     f->size = len;
@@ -121,7 +112,7 @@ static int load_metrics(struct report_inputs *in, const char *name, char *err, s
         in->cap_metrics = cap;
     }
     struct report_metrics *m = &in->metrics[in->n_metrics];
-    m->name = dup_text(name);
+    m->name = strdup(name);
     if (!m->name) {
         report_json_free(&j);
         return err_set(err, errlen, "out of memory");

@@ -86,9 +86,8 @@ static void find_ini(const char *dir, struct path_list *pl, int depth)
                 pl->overflow = 1;
                 continue;
             }
-            pl->paths[pl->n] = malloc(strlen(path) + 1);
-            if (pl->paths[pl->n])
-                strcpy(pl->paths[pl->n++], path);
+            if ((pl->paths[pl->n] = strdup(path)) != NULL)
+                pl->n++;
         }
     }
     closedir(d);
