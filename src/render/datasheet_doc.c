@@ -35,14 +35,12 @@ struct doc {
     const struct datasheet *ds;
     const struct dsdoc_stamp *stamp;
     int page, n_pages;
+    int tank_page_number; /* the page of the tank pressure chart, which the front cites */
 };
 
 static const char font_family[] = "DejaVu Sans";
 static const double font_body = 8.5, font_small = 7.5, font_head = 9.5, font_title = 15.0;
 static const double rule_grey = 0.55;
-/* The page of the tank pressure chart, in the order of pages[] below. */
-#define TANK_PAGE 4
-
 
 struct text_style {
     double size;
@@ -324,8 +322,7 @@ static double parameter_table(struct doc *d, double y)
         last_section = defs[i].section;
         param_row(d->cd, &defs[i], new_section ? defs[i].section : "", t->cell[t->n_rows++]);
     }
-    double h = table_draw(d, t, y);
-    free(t);
+    double h = table_finish(d, t, y);
     struct text_style note = {font_small, 0, PANGO_ALIGN_LEFT, 0.3};
     h += 3 + text_at(d, DSDOC_MARGIN_X, y + h + 3, w, &note,
                      "Sources of the paper valve's values and the model's defaults: T1 = the "
@@ -385,7 +382,7 @@ static double ratings_block(struct doc *d, double y)
              "drain; it adds to the setting (page %d)",
              types[cp->valve.variant], settings, meaning, d->ds->Q_rated * UNITS_TO_LPM,
              d->ds->p_max * UNITS_TO_BAR, cp->valve.x0_max * UNITS_TO_MM,
-             d->ds->p_reach * UNITS_TO_BAR, d->ds->p_T * UNITS_TO_BAR, TANK_PAGE);
+             d->ds->p_reach * UNITS_TO_BAR, d->ds->p_T * UNITS_TO_BAR, d->tank_page_number);
     struct text_style body = {font_body, 0, PANGO_ALIGN_LEFT, 0};
     return text_at(d, DSDOC_MARGIN_X, y, text_x1 - DSDOC_MARGIN_X, &body, text);
 }
@@ -440,7 +437,7 @@ static double assumptions_block(struct doc *d, double y)
              oil, p->p_T * UNITS_TO_BAR, p->V1 * UNITS_TO_L, d->ds->Q_rated * UNITS_TO_LPM,
              p->nu * UNITS_TO_CST, p->rho, p->beta * UNITS_TO_MPA, p->Cd, volumes, p->b_m, p->b_p,
              p->k_m * UNITS_TO_N_PER_MM, p->y0 * UNITS_TO_MM, p->k_p * UNITS_TO_N_PER_MM,
-             TANK_PAGE);
+             d->tank_page_number);
     struct text_style body = {font_body, 0, PANGO_ALIGN_LEFT, 0};
     return text_at(d, DSDOC_MARGIN_X, y, text_x1 - DSDOC_MARGIN_X, &body, text);
 }
@@ -739,10 +736,11 @@ static int draw_pages(cairo_surface_t *pdf, const struct case_def *cd,
                       const struct datasheet *ds, const struct dsdoc_stamp *stamp, char *err,
                       size_t errlen)
 {
-    if (pages[TANK_PAGE - 1] != tank_page)
-        return err_set(err, errlen, "datasheet: TANK_PAGE is not the tank page");
     struct doc d = {.cr = cairo_create(pdf), .cd = cd, .ds = ds, .stamp = stamp,
                     .n_pages = N_PAGES};
+    for (int i = 0; i < N_PAGES; i++)
+        if (pages[i] == tank_page)
+            d.tank_page_number = i + 1;
     plot_canvas_open(&d.canvas, d.cr, NULL, NULL);
     int rc = 0;
     for (int i = 0; i < N_PAGES && rc == 0; i++) {
