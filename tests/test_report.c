@@ -541,6 +541,55 @@ static void test_errors(struct tally *t)
     too_many_measures(t);
 }
 
+/* A trend with a number on the left (analysis/claim.h: A and B are NAME.KEY
+ * or a number) is judged as its mirror is, the number in the measure's
+ * unit. The report printed the number as "" and refused the claim with
+ * "'': expected CASE.KEY or a number". */
+static void number_on_the_left(struct tally *t)
+{
+    write_text("left-claims.ini",
+               "[below]\nstatement = P3\nclaim = Slower than 100 ms\npaper = slow\n"
+               "basis = predicted\ntest = 100 < transient-100bar.t_settle_ms\n"
+               "[above]\nstatement = P3\nclaim = Faster than 100 ms\npaper = fast\n"
+               "basis = predicted\ntest = 100 > transient-100bar.t_settle_ms\n");
+    write_source("left.md", "```prv claims\nfile: left-claims.ini\ncsv: left-claims.csv\n```\n");
+    char err[4096] = "";
+    CHECK(t, build("left.md", "out/left.html", "0", err, sizeof err) == 0,
+          "a number on the left of a trend: %s", err);
+    char *csv = read_out("out/left-claims.csv");
+    CHECK(t, csv && strstr(csv, "\"below\",\"Slower than 100 ms\",\"slow\",\"100 ms vs 116 ms\","
+                               "\"reproduced\",\"predicted\"\n") &&
+                 strstr(csv, "\"above\",\"Faster than 100 ms\",\"fast\",\"100 ms vs 116 ms\","
+                             "\"not reproduced\",\"predicted\"\n"),
+          "the number in the measure's unit, judged against it: %s", csv ? csv : "(none)");
+    free(csv);
+}
+
+/* The spec's conditions with each of their four comparisons, in the
+ * yield's heading: the report wrote every comparison but >= as <=, so that
+ * "zeta_lin > 0.1" read "ζ_lin ≤ 0.1". One it does not know stays as written. */
+static void spec_comparisons(struct tally *t)
+{
+    write_text("data/ops.summary.json",
+               "{\"study\": \"ops\", \"runs\": 5, \"failed\": 0,\n"
+               " \"spec\": [\"zeta_lin > 0.1\", \"t_settle_ms < 200\", \"overshoot_bar <= 5\",\n"
+               "          \"p_peak_bar >= 90\", \"zeta_lin == 0.2\"],\n"
+               " \"groups\": [{\"outer\": {}, \"runs\": 5, \"failed\": 0,\n"
+               "   \"measures\": {\"zeta_lin\": {\"q05\": 0.05, \"q50\": 0.06, \"q95\": 0.07}},\n"
+               "   \"yield\": {\"met\": 4, \"of\": 5, \"share\": 0.8, \"wilson95\": [0.376, 0.964]}}]}\n");
+    write_source("ops.md", "```prv study\nstudy: ops\nmeasures: zeta_lin\n```\n");
+    char err[4096] = "";
+    CHECK(t, build("ops.md", "out/ops.html", "0", err, sizeof err) == 0, "the spec's comparisons: %s",
+          err);
+    char *html = read_out("out/ops.html");
+    CHECK(t, html && strstr(html, "&#950;<sub>lin</sub> &gt; 0.1, T<sub>s</sub> &lt; 200&#160;ms, "
+                                  "P<sub>1</sub> &#8804; 5&#160;bar, p<sub>1,peak</sub> &#8805; 90&#160;bar, "
+                                  "zeta_lin == 0.2<br>"),
+          "each comparison as it is: %.300s", html && strstr(html, "yield<br>")
+                                                ? strstr(html, "yield<br>") : "(none)");
+    free(html);
+}
+
 /* ---- The command and the small modules -------------------------------------- */
 
 static void test_command(struct tally *t)
@@ -698,6 +747,8 @@ int main(void)
     test_tables(&t);
     test_deterministic(&t);
     test_errors(&t);
+    number_on_the_left(&t);
+    spec_comparisons(&t);
     test_command(&t);
     test_json_file(&t);
     if (!getenv("PRV_KEEP_FIXTURES"))

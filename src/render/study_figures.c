@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <glib.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
@@ -20,7 +21,7 @@ struct study_view {
     const struct casefig_out *out;
     const struct study_def *sd;
     const struct study_result *res;
-    char name[TEXT_MAX];         /* the study's name as markup */
+    char *name;                  /* the study's name as markup (g_free) */
     char (*outer)[TEXT_MAX];     /* per outer point "p<sub>set</sub> = 100 bar"; "" without */
     double *m;                   /* the measure per run, display unit; NAN: left out */
     double *a, *b;               /* scratch, a value per run each */
@@ -115,29 +116,12 @@ static size_t bin_of(const struct studyfig_bins *b, double v)
 
 /* ---- Words on the figures ------------------------------------------------------ */
 
-/* Text as pango markup: &, < and > escaped. */
-static void markup_text(const char *text, char *out, size_t outlen)
-{
-    size_t used = 0;
-    out[0] = '\0';
-    for (const char *c = text; *c && used + 6 < outlen; c++) {
-        const char *esc = *c == '&' ? "&amp;" : *c == '<' ? "&lt;" : *c == '>' ? "&gt;" : NULL;
-        used += esc ? (size_t)snprintf(out + used, outlen - used, "%s", esc)
-                    : (size_t)snprintf(out + used, outlen - used, "%c", *c);
-    }
-}
-
 /* Appends ", TEXT" (or TEXT to an empty out). */
 static void append_item(char *out, size_t outlen, const char *text)
 {
     size_t used = strlen(out);
     if (text[0] && used < outlen)
         snprintf(out + used, outlen - used, "%s%s", used ? ", " : "", text);
-}
-
-static const struct param_def *column_param(const struct study_def *sd, size_t j)
-{
-    return j < sd->spec.n_keys ? sd->spec.keys[j].param : sd->spec.outer[j - sd->spec.n_keys].param;
 }
 
 static double run_value(const struct study_result *res, size_t k, size_t j)
@@ -168,7 +152,8 @@ static void append_keys(const struct study_view *v, size_t k, size_t from, size_
 {
     for (size_t j = from; j < to; j++) {
         char item[TEXT_MAX];
-        key_value(column_param(v->sd, j), run_value(v->res, k, j), item, sizeof item);
+        key_value(design_key_at(&v->sd->spec, j)->param, run_value(v->res, k, j), item,
+                  sizeof item);
         append_item(out, outlen, item);
     }
 }
@@ -328,7 +313,7 @@ static int view_open(struct study_view *v, const struct casefig_out *out,
     v->b = malloc(n * sizeof *v->b);
     if (!v->outer || !v->m || !v->a || !v->b)
         return err_set(err, errlen, "figures of study %s: out of memory", sd->name);
-    markup_text(sd->name, v->name, sizeof v->name);
+    v->name = g_markup_escape_text(sd->name, -1);
     for (size_t g = 0; g < d->n_outer_points && d->n_design_runs > 0; g++)
         append_keys(v, outer_run(res, g, 0), sd->spec.n_keys, d->n_cols, v->outer[g], TEXT_MAX);
     return 0;
@@ -336,6 +321,7 @@ static int view_open(struct study_view *v, const struct casefig_out *out,
 
 static void view_close(struct study_view *v)
 {
+    g_free(v->name);
     free(v->outer);
     free(v->m);
     free(v->a);
@@ -454,7 +440,7 @@ static void r_text(double r, char *out, size_t outlen)
  * in v->b; returns how many. */
 static size_t gather_pairs(struct study_view *v, size_t g, size_t j)
 {
-    const struct param_def *p = column_param(v->sd, j);
+    const struct param_def *p = design_key_at(&v->sd->spec, j)->param;
     size_t n = 0;
     for (size_t i = 0; i < v->res->design.n_design_runs; i++) {
         size_t k = outer_run(v->res, g, i);
@@ -469,7 +455,7 @@ static size_t gather_pairs(struct study_view *v, size_t g, size_t j)
 static int scatter_figure(struct study_view *v, const struct measure_def *d, size_t j,
                           char *err, size_t errlen)
 {
-    const struct param_def *p = column_param(v->sd, j);
+    const struct param_def *p = design_key_at(&v->sd->spec, j)->param;
     char key[64], title[2 * TEXT_MAX], xlabel[128], ylabel[128], kind[256];
     casefig_key_markup(p->name, key, sizeof key);
     title_text(v, d, key, title, sizeof title);
@@ -530,7 +516,7 @@ static int grid_stride(const struct study_view *v, size_t *stride, char *err, si
 static int grid_line(struct plot_figure *fig, int panel, struct study_view *v, size_t g,
                      size_t c, size_t stride, struct point *pts, char *err, size_t errlen)
 {
-    const struct param_def *p = column_param(v->sd, 0);
+    const struct param_def *p = design_key_at(&v->sd->spec, 0)->param;
     size_t levels = v->res->design.n_design_runs / stride;
     for (size_t i = 0; i < levels; i++) {
         size_t k = outer_run(v->res, g, i * stride + c);
@@ -561,7 +547,7 @@ static int grid_figure(struct study_view *v, const struct measure_def *d, char *
     if (grid_stride(v, &stride, err, errlen) != 0)
         return -1;
     int panels = grid_panels(v, stride);
-    const struct param_def *p = column_param(v->sd, 0);
+    const struct param_def *p = design_key_at(&v->sd->spec, 0)->param;
     char key[64], title[2 * TEXT_MAX], xlabel[128], ylabel[128];
     casefig_key_markup(p->name, key, sizeof key);
     title_text(v, d, key, title, sizeof title);

@@ -549,16 +549,12 @@ static int expand_provenance(struct ctx *c)
 
 static void init_provenance(struct ctx *c)
 {
-    char dir[4096];
-    const char *slash = strrchr(c->o->source, '/');
-    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - c->o->source) : 1,
-             slash ? c->o->source : ".");
     c->prov.command = c->o->command;
     c->prov.prv_version = c->o->prv_version;
     c->prov.cases_dir = c->o->cases_dir;
     c->prov.epoch = c->o->epoch && c->o->epoch[0] ? c->o->epoch : NULL;
     c->prov.date = c->date;
-    report_git_query(dir[0] ? dir : "/", &c->prov.git);
+    report_git_query(c->source_dir[0] ? c->source_dir : "/", &c->prov.git);
 }
 
 /* ---- Output ------------------------------------------------------------------ */
@@ -603,8 +599,9 @@ static int parse_source(struct ctx *c)
 
 static int run_passes(struct ctx *c)
 {
-    if (report_epoch_date(c->o->epoch, c->date, sizeof c->date) != 0) {
-        report_fail(&c->e, 0, "SOURCE_DATE_EPOCH='%s' is not a number of seconds", c->o->epoch);
+    char msg[sizeof c->e.msg];
+    if (report_epoch_date(c->o->epoch, c->date, sizeof c->date, msg, sizeof msg) != 0) {
+        report_fail(&c->e, 0, "%s", msg);
         return -1;
     }
     if (parse_source(c) != 0 || collect_directives(c) != 0 || expand_blocks(c) != 0)

@@ -9,6 +9,7 @@
 #include <jansson.h>
 
 #include "analysis/measures.h"
+#include "analysis/summary.h"
 #include "report/format.h"
 
 static double number(json_t *obj, const char *key)
@@ -17,8 +18,8 @@ static double number(json_t *obj, const char *key)
     return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
-/* A quantile of a measure, to four digits: the spread of a study is in the
- * third. */
+/* A number of the table, a quantile of a measure or an outer key's value,
+ * to four digits: the spread of a study is in the third. */
 static void cell_value(struct report_buf *out, double v)
 {
     char text[64];
@@ -66,9 +67,8 @@ static void outer_key(struct report_buf *out, const char *heading, json_t *v)
         report_buf_html(out, json_string_value(v));
         return;
     }
-    char text[64];
-    report_format_display(json_number_value(v), "%.4g", text, sizeof text);
-    report_buf_printf(out, " = %s", text);
+    report_buf_add(out, " = ");
+    cell_value(out, json_number_value(v));
     if (open && close) {
         report_buf_add(out, "&#160;");
         unit_html(out, open + 2, (size_t)(close - open - 2));
@@ -131,20 +131,25 @@ static void yield_cell(struct report_buf *out, json_t *y)
 }
 
 /* A condition of the spec, "zeta_lin >= 0.1", with the measure's symbol
- * and unit: "ζ<sub>lin</sub> ≥ 0.1". */
+ * and unit: "ζ<sub>lin</sub> ≥ 0.1"; one that names no measure or
+ * comparison (analysis/summary.h) as it is written. */
 static void spec_html(struct report_buf *out, const char *cond)
 {
+    static const char *const op_html[] = {[SUMMARY_LE] = "&#8804;", [SUMMARY_GE] = "&#8805;",
+                                          [SUMMARY_LT] = "&lt;", [SUMMARY_GT] = "&gt;"};
     char key[64], op[4], value[64];
+    enum summary_op o;
     const struct measure_def *d = NULL;
-    if (cond && sscanf(cond, "%63s %3s %63s", key, op, value) == 3)
+    if (cond && sscanf(cond, "%63s %3s %63s", key, op, value) == 3 &&
+        summary_op_parse(op, &o, NULL, 0) == 0)
         d = measure_find(key);
     if (!d) {
         report_buf_html(out, cond ? cond : "");
         return;
     }
     const char *unit = report_key_unit(key);
-    report_buf_printf(out, "%s %s %s%s%s", d->symbol, !strcmp(op, ">=") ? "&#8805;" : "&#8804;",
-                      value, unit[0] ? "&#160;" : "", unit);
+    report_buf_printf(out, "%s %s %s%s%s", d->symbol, op_html[o], value, unit[0] ? "&#160;" : "",
+                      unit);
 }
 
 static void header(struct report_buf *out, char **keys, int n_keys, int has_yield, json_t *spec)
