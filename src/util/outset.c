@@ -21,7 +21,6 @@ struct outset_file {
     char *name;      /* relative to the folder */
     char *target;    /* DIR/NAME */
     char *tmp_path;  /* TMP/NAME */
-    int streamed;    /* from outset_fopen: ws is (or was) open */
     int absent;      /* written by path, and nothing was */
     struct wstream ws;
 };
@@ -210,8 +209,8 @@ static int ensure_tmp(struct outset *os, char *err, size_t errlen)
 
 /* The record of NAME, its target checked and its temporary's folder made;
  * NULL with the error kept. */
-static struct outset_file *add_file(struct outset *os, const char *name, int streamed,
-                                    char *err, size_t errlen)
+static struct outset_file *add_file(struct outset *os, const char *name, char *err,
+                                    size_t errlen)
 {
     if (!os->is_open) {
         err_set(err, errlen, "%s", os->error[0] ? os->error : "output set not open");
@@ -229,7 +228,6 @@ static struct outset_file *add_file(struct outset *os, const char *name, int str
     struct outset_file *f = calloc(1, sizeof *f);
     if (f) {
         f->ws.fd = -1;
-        f->streamed = streamed;
         f->name = strdup(name);
         f->target = join(os->dir, name);
     }
@@ -264,7 +262,7 @@ static struct outset_file *add_file(struct outset *os, const char *name, int str
 
 FILE *outset_fopen(struct outset *os, const char *name, char *err, size_t errlen)
 {
-    struct outset_file *f = add_file(os, name, 1, err, errlen);
+    struct outset_file *f = add_file(os, name, err, errlen);
     if (!f)
         return NULL;
     if (wstream_open(&f->ws, f->tmp_path) != 0) {
@@ -276,7 +274,7 @@ FILE *outset_fopen(struct outset *os, const char *name, char *err, size_t errlen
 
 const char *outset_tmp_path(struct outset *os, const char *name, char *err, size_t errlen)
 {
-    struct outset_file *f = add_file(os, name, 0, err, errlen);
+    struct outset_file *f = add_file(os, name, err, errlen);
     return f ? f->tmp_path : NULL;
 }
 
@@ -290,7 +288,8 @@ static int close_files(struct outset *os, char *err, size_t errlen)
     for (size_t i = 0; i < os->n; i++) {
         struct outset_file *f = os->files[i];
         struct stat st;
-        if (f->streamed && wstream_close(&f->ws) != 0)
+        /* a stream of outset_fopen's; one never opened closes as a no-op */
+        if (wstream_close(&f->ws) != 0)
             return keep(os, err, errlen, "%s: cannot write: %s", f->target, strerror(errno));
         if (lstat(f->tmp_path, &st) != 0)
             f->absent = 1;
